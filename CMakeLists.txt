@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(naobox VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: the physics is slow without optimisation.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(NAOBOX_BUILD_TESTS "Build the unit tests" ON)
+option(NAOBOX_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(NAOBOX_WERROR "Treat warnings as errors" OFF)
+
+# Determinism: no fused multiply-add contraction, so that results do not
+# depend on what the compiler chose to fuse (Box2D does the same).
+add_compile_options(-ffp-contract=off)
+
+set(NAOBOX_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+    -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+if(NAOBOX_WERROR)
+  list(APPEND NAOBOX_WARNINGS -Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet; the .pc file adds -DBT_USE_DOUBLE_PRECISION itself.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# Link only libOSMesa: adding libGL (GLVND) makes glGetString return null.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(PNG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Bullet's headers are noisy under our warning set: include them as system headers.
+get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
+set_target_properties(PkgConfig::BULLET PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_bullet_inc}")
+
+# naobox_module(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# One library per module folder, public headers under include/naobox/<name>/.
+function(naobox_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(naobox_${name} STATIC ${ARG_SOURCES})
+  add_library(naobox::${name} ALIAS naobox_${name})
+  target_include_directories(naobox_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(naobox_${name} PRIVATE ${NAOBOX_WARNINGS})
+  target_link_libraries(naobox_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+# Where the bundled models and scenarios live, so that the tool finds them
+# from any working directory.
+set(NAOBOX_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Dependencies point one way: robots <- {planner, arena}; everything <- scenarios.
+foreach(module robots planner arena render scenarios)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(NAOBOX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

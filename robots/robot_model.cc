@@ -1,0 +1,462 @@
+#include "naobox/robots/robot_model.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+
+namespace naobox::robots {
+namespace {
+
+struct LimbSpec {
+  LimbId id;
+  std::string_view name;
+  std::string_view tip;
+};
+constexpr std::array<LimbSpec, 5> kLimbSpecs{{
+    {LimbId::kLArm, "LArm", "l_fist"},
+    {LimbId::kRArm, "RArm", "r_fist"},
+    {LimbId::kLLeg, "LLeg", "l_sole"},
+    {LimbId::kRLeg, "RLeg", "r_sole"},
+    {LimbId::kHead, "Head", "head"},
+}};
+
+// Relative slack on the inertia triangle inequality: the published tensors
+// are rounded to 5 significant digits.
+constexpr double kTriangleSlack = 1e-6;
+
+// Collects what urdfdom logs through console_bridge: a malformed number is
+// logged as an error while parseURDF still returns a model, so any logged
+// error counts as a failed load.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  CapturingOutput() { console_bridge::useOutputHandler(this); }
+  ~CapturingOutput() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturingOutput(const CapturingOutput&) = delete;
+  CapturingOutput& operator=(const CapturingOutput&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level == console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
+      first_error_ = text;
+    }
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  std::string first_error_;
+};
+
+// Line of each <link>/<joint> element by name, from the same XML, so that
+// messages can point at the element (urdfdom reports no XML lines).
+struct LineIndex {
+  std::map<std::string, int, std::less<>> link_lines;
+  std::map<std::string, int, std::less<>> joint_lines;
+};
+
+class ErrorFormatter {
+ public:
+  ErrorFormatter(std::string source, const LineIndex* index, const std::string* xml)
+      : source_(std::move(source)), index_(index), xml_(xml) {}
+
+  [[noreturn]] void Fail(int line, const std::string& what) const {
+    std::ostringstream os;
+    os << source_;
+    if (line > 0) os << ':' << line;
+    os << ": error: " << what;
+    throw ModelError(os.str());
+  }
+  [[noreturn]] void FailLink(std::string_view link, const std::string& reason) const {
+    Fail(Line(index_->link_lines, link), "link '" + std::string(link) + "': " + reason);
+  }
+  [[noreturn]] void FailJoint(std::string_view joint, const std::string& reason) const {
+    Fail(Line(index_->joint_lines, joint), "joint '" + std::string(joint) + "': " + reason);
+  }
+  // The line of the longest link or joint name that the text mentions, else
+  // the first line holding a value that the text quotes in brackets
+  // (urdfdom writes "mass [abc] is not a float").
+  int GuessLine(const std::string& text) const {
+    int line = 0;
+    size_t best = 0;
+    for (const auto* lines : {&index_->link_lines, &index_->joint_lines}) {
+      for (const auto& [name, l] : *lines) {
+        if (name.size() > best && text.find(name) != std::string::npos) {
+          best = name.size();
+          line = l;
+        }
+      }
+    }
+    if (line > 0) return line;
+    for (size_t open = text.find('['); open != std::string::npos; open = text.find('[', open + 1)) {
+      const size_t close = text.find(']', open);
+      if (close == std::string::npos) break;
+      std::string quoted = "\"";
+      quoted.append(text, open + 1, close - open - 1).push_back('"');
+      const size_t at = xml_->find(quoted);
+      if (close > open + 1 && at != std::string::npos) {
+        return 1 + static_cast<int>(std::count(xml_->begin(), xml_->begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+      }
+    }
+    return 0;
+  }
+
+ private:
+  static int Line(const std::map<std::string, int, std::less<>>& lines, std::string_view name) {
+    auto it = lines.find(name);
+    return it == lines.end() ? 0 : it->second;
+  }
+  std::string source_;
+  const LineIndex* index_;
+  const std::string* xml_;
+};
+
+LineIndex IndexLines(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  if (doc.Error()) {
+    std::ostringstream os;
+    os << source << ':' << doc.ErrorRow() << ':' << doc.ErrorCol()
+       << ": error: malformed XML: " << doc.ErrorDesc();
+    throw ModelError(os.str());
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) {
+    throw ModelError(source + ": error: no <robot> element at the top level");
+  }
+  LineIndex index;
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr) continue;
+    if (e->ValueStr() == "link") index.link_lines.emplace(name, e->Row());
+    if (e->ValueStr() == "joint") index.joint_lines.emplace(name, e->Row());
+  }
+  return index;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << pose.position.x, pose.position.y, pose.position.z;
+  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+bool AllFinite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
+
+Shape ToShape(const urdf::Geometry& geometry, const urdf::Pose& origin, std::string material,
+              const ErrorFormatter& err, std::string_view link, std::string_view kind) {
+  Shape s;
+  s.X_LS = ToIsometry(origin);
+  s.material = std::move(material);
+  auto positive = [&](double v, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      err.FailLink(link, std::string(kind) + " " + what + " must be a positive number");
+    }
+  };
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      s.type = ShapeType::kBox;
+      s.box_size_m << box.dim.x, box.dim.y, box.dim.z;
+      positive(box.dim.x, "box size x");
+      positive(box.dim.y, "box size y");
+      positive(box.dim.z, "box size z");
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      s.type = ShapeType::kSphere;
+      s.radius_m = static_cast<const urdf::Sphere&>(geometry).radius;
+      positive(s.radius_m, "sphere radius");
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(geometry);
+      s.type = ShapeType::kCylinder;
+      s.radius_m = cyl.radius;
+      s.length_m = cyl.length;
+      positive(s.radius_m, "cylinder radius");
+      positive(s.length_m, "cylinder length");
+      break;
+    }
+    default:
+      err.FailLink(link, std::string(kind) +
+                             " geometry is not a primitive (expected box, sphere or cylinder)");
+  }
+  if (!AllFinite(s.X_LS)) err.FailLink(link, std::string(kind) + " origin is not finite");
+  return s;
+}
+
+}  // namespace
+
+std::string_view LimbName(LimbId id) { return kLimbSpecs.at(static_cast<size_t>(id)).name; }
+std::string_view LimbTipFrame(LimbId id) { return kLimbSpecs.at(static_cast<size_t>(id)).tip; }
+
+bool ParseLimbName(std::string_view name, LimbId* id) {
+  for (const auto& spec : kLimbSpecs) {
+    if (spec.name == name) {
+      *id = spec.id;
+      return true;
+    }
+  }
+  return false;
+}
+
+RobotModel RobotModel::LoadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    const char* why = std::filesystem::exists(path, ec) ? "cannot be read" : "no such file";
+    throw ModelError(path.string() + ": error: URDF file " + why);
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return LoadString(text.str(), path.string());
+}
+
+RobotModel RobotModel::LoadString(const std::string& urdf_xml, const std::string& source) {
+  const LineIndex index = IndexLines(urdf_xml, source);
+  const ErrorFormatter err(source, &index, &urdf_xml);
+
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    CapturingOutput capture;
+    urdf = urdf::parseURDF(urdf_xml);
+    if (!capture.first_error().empty()) {
+      const std::string& text = capture.first_error();
+      err.Fail(err.GuessLine(text), "URDF rejected: " + text);
+    }
+  }
+  if (!urdf) err.Fail(0, "URDF rejected by the parser");
+  if (!urdf->getRoot()) err.Fail(0, "URDF has no root link");
+
+  RobotModel model;
+  model.name_ = urdf->getName();
+  model.source_ = source;
+
+  // Depth-first from the root, children in joint-name order, so that a parent
+  // always precedes its children and the order does not depend on the file.
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    int parent_link;
+    int parent_joint;
+  };
+  std::vector<Pending> stack{{urdf->getRoot(), -1, -1}};
+  while (!stack.empty()) {
+    Pending p = stack.back();
+    stack.pop_back();
+    const int li = static_cast<int>(model.links_.size());
+    Link link;
+    link.name = p.link->name;
+    link.parent_link = p.parent_link;
+    link.parent_joint = p.parent_joint;
+    if (p.parent_joint >= 0) model.joints_[static_cast<size_t>(p.parent_joint)].child_link = li;
+    if (p.parent_link >= 0) {
+      model.links_[static_cast<size_t>(p.parent_link)].child_joints.push_back(p.parent_joint);
+    }
+
+    if (p.link->inertial) {
+      const urdf::Inertial& in = *p.link->inertial;
+      if (!(in.mass > 0.0) || !std::isfinite(in.mass)) {
+        err.FailLink(link.name, "mass must be > 0 kg (got " + std::to_string(in.mass) +
+                                    "); leave out <inertial> for a massless frame");
+      }
+      link.mass_kg = in.mass;
+      const Eigen::Isometry3d X_LI = ToIsometry(in.origin);
+      if (!AllFinite(X_LI)) err.FailLink(link.name, "inertial origin is not finite");
+      Eigen::Matrix3d I_I;
+      I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      if (!I_I.allFinite()) err.FailLink(link.name, "inertia is not finite");
+      link.p_LCom = X_LI.translation();
+      link.I_Com_L = X_LI.linear() * I_I * X_LI.linear().transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(link.I_Com_L);
+      const Eigen::Vector3d m = eig.eigenvalues();  // ascending
+      if (!(m(0) > 0.0)) {
+        err.FailLink(link.name, "inertia is not positive definite (smallest principal moment " +
+                                    std::to_string(m(0)) + " kg m^2)");
+      }
+      if (m(0) + m(1) < m(2) * (1.0 - kTriangleSlack)) {
+        err.FailLink(link.name,
+                     "inertia violates the triangle inequality (principal moments must satisfy "
+                     "I1 + I2 >= I3)");
+      }
+    }
+    auto material_of = [](const urdf::Visual& v) {
+      return v.material_name.empty() && v.material ? v.material->name : v.material_name;
+    };
+    for (const auto& c : p.link->collision_array) {
+      if (!c || !c->geometry) err.FailLink(link.name, "collision without geometry");
+      link.collisions.push_back(ToShape(*c->geometry, c->origin, "", err, link.name, "collision"));
+    }
+    for (const auto& v : p.link->visual_array) {
+      if (!v || !v->geometry) err.FailLink(link.name, "visual without geometry");
+      link.visuals.push_back(
+          ToShape(*v->geometry, v->origin, material_of(*v), err, link.name, "visual"));
+    }
+    model.links_.push_back(std::move(link));
+
+    std::vector<urdf::JointConstSharedPtr> children(p.link->child_joints.begin(),
+                                                    p.link->child_joints.end());
+    std::sort(children.begin(), children.end(),
+              [](const auto& a, const auto& b) { return a->name > b->name; });  // stack: reversed
+    for (const auto& uj : children) {
+      Joint j;
+      j.name = uj->name;
+      j.parent_link = li;
+      j.X_PJ = ToIsometry(uj->parent_to_joint_origin_transform);
+      if (!AllFinite(j.X_PJ)) err.FailJoint(j.name, "origin is not finite");
+      switch (uj->type) {
+        case urdf::Joint::FIXED:
+          j.type = JointType::kFixed;
+          break;
+        case urdf::Joint::REVOLUTE: {
+          j.type = JointType::kRevolute;
+          Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+          if (!axis.allFinite() || axis.norm() < 1e-9) err.FailJoint(j.name, "axis is zero");
+          j.axis_J = axis.normalized();
+          if (!uj->limits) err.FailJoint(j.name, "revolute joint without <limit>");
+          j.lower_rad = uj->limits->lower;
+          j.upper_rad = uj->limits->upper;
+          j.velocity_rad_s = uj->limits->velocity;
+          j.effort_n_m = uj->limits->effort;
+          if (!std::isfinite(j.lower_rad) || !std::isfinite(j.upper_rad) ||
+              !(j.lower_rad < j.upper_rad)) {
+            err.FailJoint(j.name, "limit lower (" + std::to_string(j.lower_rad) +
+                                      ") must be less than upper (" + std::to_string(j.upper_rad) +
+                                      ")");
+          }
+          if (!(j.velocity_rad_s > 0.0) || !std::isfinite(j.velocity_rad_s)) {
+            err.FailJoint(j.name, "limit velocity must be > 0 rad/s");
+          }
+          if (!(j.effort_n_m > 0.0) || !std::isfinite(j.effort_n_m)) {
+            err.FailJoint(j.name, "limit effort must be > 0 N m");
+          }
+          break;
+        }
+        default:
+          err.FailJoint(j.name, "unsupported joint type (expected revolute or fixed)");
+      }
+      const int ji = static_cast<int>(model.joints_.size());
+      model.joints_.push_back(std::move(j));
+      stack.push_back({urdf->getLink(uj->child_link_name), li, ji});
+    }
+  }
+  // Renumber joints so that joint i is the parent joint of link i + 1 (link
+  // order), then number the dofs in the same order.
+  {
+    std::vector<int> new_index(model.joints_.size(), -1);
+    std::vector<Joint> ordered;
+    for (Link& link : model.links_) {
+      if (link.parent_joint < 0) continue;
+      new_index[static_cast<size_t>(link.parent_joint)] = static_cast<int>(ordered.size());
+      ordered.push_back(model.joints_[static_cast<size_t>(link.parent_joint)]);
+    }
+    for (Link& link : model.links_) {
+      if (link.parent_joint >= 0) link.parent_joint = new_index[static_cast<size_t>(link.parent_joint)];
+      for (int& c : link.child_joints) c = new_index[static_cast<size_t>(c)];
+    }
+    model.joints_ = std::move(ordered);
+  }
+  for (const Link& link : model.links_) {
+    if (link.parent_joint < 0) continue;
+    Joint& j = model.joints_[static_cast<size_t>(link.parent_joint)];
+    if (j.type == JointType::kRevolute) {
+      j.dof = static_cast<int>(model.dof_joints_.size());
+      model.dof_joints_.push_back(link.parent_joint);
+      if (link.mass_kg <= 0.0) {
+        err.FailLink(link.name, "moved by revolute joint '" + j.name +
+                                    "' but has no mass (<inertial> is required)");
+      }
+    }
+  }
+  if (model.links_.size() != urdf->links_.size()) {
+    err.Fail(0, "the link tree is not connected: " + std::to_string(urdf->links_.size()) +
+                    " links declared, " + std::to_string(model.links_.size()) +
+                    " reachable from the root '" + urdf->getRoot()->name + "'");
+  }
+  if (model.links_[0].mass_kg <= 0.0) {
+    err.FailLink(model.links_[0].name, "the root link needs a mass (<inertial>)");
+  }
+
+  // Mimic joints, resolved once every dof has its index.
+  for (Joint& j : model.joints_) {
+    const auto uj = urdf->getJoint(j.name);
+    if (!uj || !uj->mimic) continue;
+    if (j.type != JointType::kRevolute) err.FailJoint(j.name, "<mimic> on a fixed joint");
+    const int master = model.FindDof(uj->mimic->joint_name);
+    if (master < 0 || master == j.dof) {
+      err.FailJoint(j.name, "<mimic> names '" + uj->mimic->joint_name +
+                                "', which is not another revolute joint");
+    }
+    if (model.dof_joint(master).mimic_dof >= 0) {
+      err.FailJoint(j.name, "<mimic> of a joint that itself mimics another");
+    }
+    j.mimic_dof = master;
+    j.mimic_multiplier = uj->mimic->multiplier;
+    j.mimic_offset_rad = uj->mimic->offset;
+  }
+
+  for (const LimbSpec& spec : kLimbSpecs) {
+    Limb limb;
+    limb.id = spec.id;
+    limb.name = std::string(spec.name);
+    limb.tip_link = model.FindLink(spec.tip);
+    if (limb.tip_link < 0) {
+      err.Fail(0, "limb " + limb.name + ": frame '" + std::string(spec.tip) +
+                      "' not found (every model needs l_fist, r_fist, l_sole, r_sole and head)");
+    }
+    // Walk up from the tip to the root; the chain's first joint is the root's child.
+    int chain_root_link = limb.tip_link;
+    for (int l = limb.tip_link; model.links_[static_cast<size_t>(l)].parent_link >= 0;
+         l = model.links_[static_cast<size_t>(l)].parent_link) {
+      const Joint& j = model.joints_[static_cast<size_t>(model.links_[static_cast<size_t>(l)].parent_joint)];
+      if (j.dof >= 0) limb.dofs.push_back(j.dof);
+      chain_root_link = l;
+    }
+    std::reverse(limb.dofs.begin(), limb.dofs.end());
+    if (limb.dofs.empty()) err.Fail(0, "limb " + limb.name + " has no revolute joints");
+    // The limb's mass: the chain's first link and everything below it.
+    for (int l = 0; l < static_cast<int>(model.links_.size()); ++l) {
+      for (int a = l; a >= 0; a = model.links_[static_cast<size_t>(a)].parent_link) {
+        if (a == chain_root_link) {
+          limb.links.push_back(l);
+          break;
+        }
+      }
+    }
+    model.limbs_.push_back(std::move(limb));
+  }
+
+  for (const Link& link : model.links_) model.total_mass_kg_ += link.mass_kg;
+  return model;
+}
+
+int RobotModel::FindLink(std::string_view name) const {
+  for (size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int RobotModel::FindJoint(std::string_view name) const {
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int RobotModel::FindDof(std::string_view joint_name) const {
+  const int j = FindJoint(joint_name);
+  return j < 0 ? -1 : joints_[static_cast<size_t>(j)].dof;
+}
+
+}  // namespace naobox::robots

@@ -1,0 +1,23 @@
+find_package(benchmark REQUIRED)
+
+# naobox_bench(<name> SOURCES ... LIBS ...): a Google Benchmark program,
+# built but not run by ctest (timings do not belong in pass/fail tests).
+function(naobox_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${NAOBOX_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")
+endfunction()
+
+# Each bench is built once its source exists (modules land one at a time).
+macro(naobox_bench_if_present name)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
+    naobox_bench(${name} SOURCES ${name}.cc LIBS ${ARGN})
+  endif()
+endmacro()
+
+naobox_bench_if_present(kinematics_bench naobox::robots)
+naobox_bench_if_present(planner_bench naobox::planner)
+naobox_bench_if_present(arena_bench naobox::arena)
+naobox_bench_if_present(render_bench naobox::render)

@@ -1,0 +1,3 @@
+naobox_test(robots_test
+  SOURCES robot_model_test.cc kinematics_test.cc
+  LIBS naobox::robots)
