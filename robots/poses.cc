@@ -25,9 +25,9 @@ JointAngles PoseAngles(std::string_view name) {
     // Fists up in front of the face, forearms near vertical, knees bent.
     JointAngles a = Legs(kGuardKneeBendRad);
     const JointAngles arms = {
-        {"LShoulderPitch", 0.40}, {"LShoulderRoll", -0.25}, {"LElbowYaw", -1.50},
-        {"LElbowRoll", -1.50},    {"LWristYaw", 0.0},       {"RShoulderPitch", 0.40},
-        {"RShoulderRoll", 0.25},  {"RElbowYaw", 1.50},      {"RElbowRoll", 1.50},
+        {"LShoulderPitch", -0.36}, {"LShoulderRoll", 0.0},  {"LElbowYaw", -0.95},
+        {"LElbowRoll", -1.50},     {"LWristYaw", 0.0},      {"RShoulderPitch", -0.36},
+        {"RShoulderRoll", 0.0},    {"RElbowYaw", 0.95},     {"RElbowRoll", 1.50},
         {"RWristYaw", 0.0}};
     a.insert(a.end(), arms.begin(), arms.end());
     return a;

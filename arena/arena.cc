@@ -1,0 +1,707 @@
+#include "naobox/arena/arena.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "naobox/bullet/shapes.h"
+#include "naobox/robots/rigid_bodies.h"
+#include "naobox/robots/summary.h"
+
+namespace naobox::arena {
+namespace {
+
+using bullet::FromBt;
+using bullet::ToBt;
+
+size_t At(int i) { return static_cast<size_t>(i); }
+
+// A robot has fallen when its torso is below this fraction of its start
+// height, or tilted further than kFallTiltRad from vertical.
+constexpr double kFallHeightFraction = 0.6;
+constexpr double kFallTiltRad = 60.0 * std::numbers::pi / 180.0;
+
+// Two robots closer than this at the start (torso to torso) interpenetrate in
+// guard and explode in Bullet (DEPENDENCIES.md): refuse them.
+constexpr double kMinStartDistance_m = 0.26;
+
+// Collision-object user indices: what a contact touches.
+enum UserKind : int { kUserRobot = 1, kUserProp = 2, kUserFloor = 3 };
+
+btQuaternion ToBtQuaternion(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
+std::string FormatTime(double t) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(4);
+  os << t;
+  return os.str();
+}
+
+}  // namespace
+
+struct BulletRobot {
+  const robots::RobotModel* model = nullptr;
+  std::string name;
+  robots::RigidBodies bodies;
+  std::unique_ptr<btMultiBody> multibody;
+  std::vector<std::unique_ptr<bullet::CompoundShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;            // per dof
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;  // per dof
+  std::vector<int> bt_link_of_dof;
+  std::vector<double> max_motor_impulse;  // per dof, N m s per step
+  std::unique_ptr<Servo> servo;
+  RobotState state;
+  RobotState previous;  // state at the start of the current step
+  RobotStats stats;
+  double last_contact_t = -std::numeric_limits<double>::infinity();
+  bool in_contact = false;    // with the other robot or a prop, this step
+  bool self_contact = false;  // one of its links touches another, this step
+};
+
+struct BulletProp {
+  std::string name;
+  std::unique_ptr<bullet::CompoundShape> shape;
+  std::unique_ptr<btDefaultMotionState> motion;
+  std::unique_ptr<btRigidBody> body;
+  PropState state, previous;
+};
+
+struct Arena::Impl {
+  ArenaDef def;
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btStaticPlaneShape> floor_shape;
+  std::unique_ptr<btRigidBody> floor;
+  std::array<BulletRobot, 2> robots;
+  std::vector<BulletProp> props;
+  ContactLedger ledger;
+  std::int64_t steps = 0;
+  int steps_per_tick = 20;
+  bool failed = false;
+  std::string failure;
+  double step_impulse = 0.0;
+  // Hits still open, by body pair (the index into ledger.hits).
+  std::map<std::pair<std::tuple<int, int, int>, std::tuple<int, int, int>>, size_t> open_hits;
+
+  double time_s() const { return static_cast<double>(steps) * def.physics.step_s; }
+
+  void BuildRobot(int r, const Eigen::Isometry3d& X_WB);
+  void BuildProp(const PropDef& def);
+  void ReadRobotState(BulletRobot& robot);
+  void ReadPropState(BulletProp& prop);
+  void RecordContacts();
+  void UpdateHits();
+  void UpdateStats(double t);
+  std::string CheckBlowUp(double t) const;
+  BodyRef RefOf(const btCollisionObject* object) const;
+  Eigen::Vector3d VelocityAt(const BodyRef& body, const Eigen::Vector3d& p_W, bool previous) const;
+  void FillStrikerDetails(Hit* hit, const Eigen::Vector3d& n_into_struck) const;
+
+  static void TickCallback(btDynamicsWorld* world, btScalar) {
+    static_cast<Impl*>(world->getWorldUserInfo())->RecordContacts();
+  }
+
+  ~Impl() {
+    if (!world) return;
+    // Bullet keeps raw pointers: take everything out before it is destroyed.
+    for (auto& robot : robots) {
+      for (auto& c : robot.motors) world->removeMultiBodyConstraint(c.get());
+      for (auto& c : robot.limits) world->removeMultiBodyConstraint(c.get());
+      for (auto& c : robot.colliders) world->removeCollisionObject(c.get());
+      if (robot.multibody) world->removeMultiBody(robot.multibody.get());
+    }
+    for (auto& prop : props) world->removeRigidBody(prop.body.get());
+    if (floor) world->removeRigidBody(floor.get());
+  }
+};
+
+void Arena::Impl::BuildRobot(int r, const Eigen::Isometry3d& X_WB) {
+  BulletRobot& robot = robots[At(r)];
+  const robots::RobotModel& model = *def.boxers[At(r)].model;
+  robot.model = &model;
+  robot.name = def.boxers[At(r)].name;
+  robot.bodies = robots::MergeFixedLinks(model);
+  const auto& bodies = robot.bodies.bodies;
+  const robots::RigidBody& base = bodies[0];
+  const int num_links = static_cast<int>(bodies.size()) - 1;
+
+  robot.multibody = std::make_unique<btMultiBody>(num_links, base.mass_kg, ToBt(base.principal_moments),
+                                                  /*fixedBase=*/false, /*canSleep=*/false);
+  btMultiBody* mb = robot.multibody.get();
+  robot.bt_link_of_dof.assign(At(model.num_dofs()), -1);
+  // A btMultiBody link frame is the body's principal inertial frame; joint
+  // pivots and axes are expressed in it.
+  for (int b = 1; b <= num_links; ++b) {
+    const robots::RigidBody& body = bodies[At(b)];
+    const robots::RigidBody& parent = bodies[At(body.parent_body)];
+    const robots::Joint& joint = model.joint(model.link(body.link).parent_joint);
+    const Eigen::Isometry3d X_PJ = robot.bodies.X_BL[At(joint.parent_link)] * joint.X_PJ;
+    const Eigen::Isometry3d X_IpJ = parent.X_LI.inverse() * X_PJ;   // joint in parent inertial
+    const Eigen::Isometry3d X_IcL = body.X_LI.inverse();            // child link in child inertial
+    const Eigen::Matrix3d R_child_parent = X_IcL.linear() * X_IpJ.linear().transpose();
+    mb->setupRevolute(b - 1, body.mass_kg, ToBt(body.principal_moments), body.parent_body - 1,
+                      ToBtQuaternion(R_child_parent), ToBt(Eigen::Vector3d(X_IcL.linear() * joint.axis_J)),
+                      ToBt(Eigen::Vector3d(X_IpJ.translation())),
+                      ToBt(Eigen::Vector3d(-X_IcL.translation())),
+                      /*disableParentCollision=*/true);
+    // Nao's clusters of tiny links (hip, shoulder) explode when a link may
+    // touch its ancestors: filter every ancestor, keep other self-contacts.
+    mb->getLink(b - 1).m_flags |= BT_MULTIBODYLINKFLAGS_DISABLE_ALL_PARENT_COLLISION;
+    robot.bt_link_of_dof[At(joint.dof)] = b - 1;
+  }
+  mb->finalizeMultiDof();
+  mb->setHasSelfCollision(true);
+  // Bullet's default damping (0.04) eats momentum; the Nao has none modelled.
+  mb->setLinearDamping(0.0);
+  mb->setAngularDamping(0.0);
+  mb->setUseGyroTerm(true);
+  // Bullet silently clamps joint speeds at 100 rad/s, which would hide a
+  // blow-up; our own check (physics.max_joint_speed_rad_s) stops the run.
+  mb->setMaxCoordinateVelocity(1e4);
+  mb->setBaseWorldTransform(ToBt(X_WB * base.X_LI));
+  const Eigen::VectorXd& q0 = def.boxers[At(r)].q0;
+  for (int d = 0; d < model.num_dofs(); ++d) mb->setJointPos(robot.bt_link_of_dof[At(d)], q0[d]);
+  world->addMultiBody(mb);
+
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  mb->forwardKinematics(scratch_q, scratch_v);
+
+  for (int b = 0; b <= num_links; ++b) {
+    auto shape = bullet::MakeBodyShape(model, robot.bodies, b, bodies[At(b)].X_LI);
+    if (shape->empty()) continue;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(mb, b - 1);
+    collider->setCollisionShape(shape->get());
+    collider->setFriction(def.physics.friction);
+    collider->setRestitution(def.physics.restitution);
+    collider->setUserIndex(kUserRobot);
+    collider->setUserIndex2(r);
+    collider->setUserIndex3(bodies[At(b)].link);
+    const btTransform X_WI = b == 0 ? mb->getBaseWorldTransform() : mb->getLink(b - 1).m_cachedWorldTransform;
+    collider->setWorldTransform(X_WI);
+    world->addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
+                              btBroadphaseProxy::AllFilter);
+    if (b == 0) {
+      mb->setBaseCollider(collider.get());
+    } else {
+      mb->getLink(b - 1).m_collider = collider.get();
+    }
+    robot.shapes.push_back(std::move(shape));
+    robot.colliders.push_back(std::move(collider));
+  }
+  mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+
+  const double dt = def.physics.step_s;
+  for (int d = 0; d < model.num_dofs(); ++d) {
+    const robots::Joint& j = model.dof_joint(d);
+    const int link = robot.bt_link_of_dof[At(d)];
+    // The joint motor's impulse bound is per step: torque limit x dt.
+    const double max_impulse = def.servo.effort_scale * j.effort_n_m * dt;
+    robot.max_motor_impulse.push_back(max_impulse);
+    auto motor = std::make_unique<btMultiBodyJointMotor>(mb, link, 0.0, max_impulse);
+    world->addMultiBodyConstraint(motor.get());
+    robot.motors.push_back(std::move(motor));
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(mb, link, j.lower_rad, j.upper_rad);
+    world->addMultiBodyConstraint(limit.get());
+    robot.limits.push_back(std::move(limit));
+  }
+  robot.servo = std::make_unique<Servo>(model, def.servo, q0);
+  ReadRobotState(robot);
+  robot.previous = robot.state;
+  robot.stats.start_torso_height_m = robot.state.X_WB.translation().z();
+  robot.stats.min_torso_height_m = robot.stats.start_torso_height_m;
+}
+
+void Arena::Impl::BuildProp(const PropDef& prop_def) {
+  BulletProp prop;
+  prop.name = prop_def.name;
+  prop.shape = std::make_unique<bullet::CompoundShape>();
+  prop.shape->Add(prop_def.shape, Eigen::Isometry3d::Identity());
+  btVector3 inertia(0, 0, 0);
+  prop.shape->get()->calculateLocalInertia(prop_def.mass_kg, inertia);
+  prop.motion = std::make_unique<btDefaultMotionState>(ToBt(prop_def.X_WP));
+  btRigidBody::btRigidBodyConstructionInfo info(prop_def.mass_kg, prop.motion.get(),
+                                                prop.shape->get(), inertia);
+  info.m_friction = def.physics.friction;
+  info.m_restitution = def.physics.restitution;
+  prop.body = std::make_unique<btRigidBody>(info);
+  prop.body->setActivationState(DISABLE_DEACTIVATION);
+  prop.body->setUserIndex(kUserProp);
+  prop.body->setUserIndex2(static_cast<int>(props.size()));
+  prop.body->setUserIndex3(-1);
+  if (!prop_def.gravity) prop.body->setFlags(prop.body->getFlags() | BT_DISABLE_WORLD_GRAVITY);
+  world->addRigidBody(prop.body.get());
+  if (!prop_def.gravity) prop.body->setGravity(btVector3(0, 0, 0));
+  prop.body->setLinearVelocity(ToBt(prop_def.v_WP));
+  ReadPropState(prop);
+  prop.previous = prop.state;
+  props.push_back(std::move(prop));
+}
+
+void Arena::Impl::ReadRobotState(BulletRobot& robot) {
+  const btMultiBody& mb = *robot.multibody;
+  const robots::RobotModel& model = *robot.model;
+  RobotState& s = robot.state;
+  const Eigen::Isometry3d X_WI = FromBt(mb.getBaseWorldTransform());
+  s.X_WB = X_WI * robot.bodies.bodies[0].X_LI.inverse();
+  s.w_WB = FromBt(mb.getBaseOmega());
+  // Bullet's base velocity is that of the base CoM; ours is the root origin's.
+  s.v_WB = FromBt(mb.getBaseVel()) + s.w_WB.cross(s.X_WB.translation() - X_WI.translation());
+  s.q.resize(model.num_dofs());
+  s.qdot.resize(model.num_dofs());
+  for (int d = 0; d < model.num_dofs(); ++d) {
+    s.q[d] = mb.getJointPos(robot.bt_link_of_dof[At(d)]);
+    s.qdot[d] = mb.getJointVel(robot.bt_link_of_dof[At(d)]);
+  }
+  robots::ForwardKinematics(model, s.X_WB, s.q, &s.kin);
+}
+
+void Arena::Impl::ReadPropState(BulletProp& prop) {
+  prop.state.X_WP = FromBt(prop.body->getWorldTransform());
+  prop.state.v_WP = FromBt(prop.body->getLinearVelocity());
+  prop.state.w_WP = FromBt(prop.body->getAngularVelocity());
+}
+
+BodyRef Arena::Impl::RefOf(const btCollisionObject* object) const {
+  BodyRef ref;
+  switch (object->getUserIndex()) {
+    case kUserRobot:
+      ref.kind = BodyRef::Kind::kRobot;
+      break;
+    case kUserProp:
+      ref.kind = BodyRef::Kind::kProp;
+      break;
+    default:
+      ref.kind = BodyRef::Kind::kFloor;
+      return ref;
+  }
+  ref.index = object->getUserIndex2();
+  ref.link = object->getUserIndex3();
+  return ref;
+}
+
+// Runs inside Bullet's step, after the solver: m_appliedImpulse holds this
+// step's impulses now (read later, a multi-substep step loses most of them).
+void Arena::Impl::RecordContacts() {
+  ledger.robot_contacts.clear();
+  ledger.floor_contacts.clear();
+  for (auto& robot : robots) robot.self_contact = false;
+  const int manifolds = dispatcher->getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const BodyRef a = RefOf(manifold->getBody0());
+    const BodyRef b = RefOf(manifold->getBody1());
+    // Self-contacts of one robot are neither hits nor floor support, but they
+    // back-drive joints as any contact does.
+    const bool self_contact =
+        a.kind == BodyRef::Kind::kRobot && b.kind == BodyRef::Kind::kRobot && a.index == b.index;
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      const btManifoldPoint& pt = manifold->getContactPoint(i);
+      // Touching or pushed by the solver; manifold points within the
+      // breaking threshold but apart and idle are not contacts.
+      if (pt.getDistance() > 0.0 && pt.getAppliedImpulse() <= 0.0) continue;
+      if (self_contact) {
+        robots[At(a.index)].self_contact = true;
+        continue;
+      }
+      ContactPoint c;
+      c.a = a;
+      c.b = b;
+      c.p_W = 0.5 * (FromBt(pt.getPositionWorldOnA()) + FromBt(pt.getPositionWorldOnB()));
+      c.n_W = FromBt(pt.m_normalWorldOnB);
+      c.distance_m = pt.getDistance();
+      c.normal_impulse_n_s = pt.getAppliedImpulse();
+      c.impulse_on_a_W = c.n_W * pt.getAppliedImpulse() +
+                         FromBt(pt.m_lateralFrictionDir1) * pt.m_appliedImpulseLateral1 +
+                         FromBt(pt.m_lateralFrictionDir2) * pt.m_appliedImpulseLateral2;
+      if (a.kind == BodyRef::Kind::kFloor || b.kind == BodyRef::Kind::kFloor) {
+        ledger.floor_contacts.push_back(c);
+      } else {
+        ledger.robot_contacts.push_back(c);
+      }
+    }
+  }
+}
+
+Eigen::Vector3d Arena::Impl::VelocityAt(const BodyRef& body, const Eigen::Vector3d& p_W,
+                                        bool previous) const {
+  if (body.kind == BodyRef::Kind::kRobot) {
+    const BulletRobot& robot = robots[At(body.index)];
+    const RobotState& s = previous ? robot.previous : robot.state;
+    const Eigen::Vector3d p_L = s.kin.X_WL[At(body.link)].inverse() * p_W;
+    return robots::PointVelocity(*robot.model, s.kin, body.link, p_L, s.v_WB, s.w_WB, s.qdot);
+  }
+  if (body.kind == BodyRef::Kind::kProp) {
+    const PropState& s = previous ? props[At(body.index)].previous : props[At(body.index)].state;
+    return s.v_WP + s.w_WP.cross(p_W - s.X_WP.translation());
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+void Arena::Impl::FillStrikerDetails(Hit* hit, const Eigen::Vector3d& n_into_struck) const {
+  const BodyRef& s = hit->striker;
+  hit->closing_speed_m_s =
+      (VelocityAt(s, hit->p_first_W, true) - VelocityAt(hit->struck, hit->p_first_W, true))
+          .dot(n_into_struck);
+  if (s.kind != BodyRef::Kind::kRobot) {
+    const PropState& p = props[At(s.index)].previous;
+    hit->striking_point_speed_m_s = p.v_WP.norm();
+    hit->limb_momentum_W = p.v_WP * props[At(s.index)].body->getMass();
+    return;
+  }
+  const BulletRobot& robot = robots[At(s.index)];
+  const RobotState& state = robot.previous;
+  for (robots::LimbId id : robots::kAllLimbs) {
+    const robots::Limb& limb = robot.model->limb(id);
+    // The link struck with may be a massless frame's body link; any link of
+    // the limb's subtree counts.
+    if (std::find(limb.links.begin(), limb.links.end(), s.link) == limb.links.end()) continue;
+    hit->limb = limb.name;
+    hit->striking_point_speed_m_s =
+        robots::PointVelocity(*robot.model, state.kin, limb.tip_link, Eigen::Vector3d::Zero(),
+                              state.v_WB, state.w_WB, state.qdot)
+            .norm();
+    hit->limb_momentum_W = robots::LinearMomentum(*robot.model, state.kin, limb.links, state.v_WB,
+                                                  state.w_WB, state.qdot);
+    return;
+  }
+  // Not a limb (e.g. the torso): the contact point and the whole robot.
+  hit->striking_point_speed_m_s = VelocityAt(s, hit->p_first_W, true).norm();
+  std::vector<int> all(robot.model->links().size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  hit->limb_momentum_W =
+      robots::LinearMomentum(*robot.model, state.kin, all, state.v_WB, state.w_WB, state.qdot);
+}
+
+void Arena::Impl::UpdateHits() {
+  const double t = time_s();
+  const double dt = def.physics.step_s;
+  auto key_of = [](const BodyRef& r) {
+    return std::tuple<int, int, int>(static_cast<int>(r.kind), r.index, r.link);
+  };
+  // Group this step's points by body pair, (a, b) ordered.
+  struct PairContact {
+    BodyRef a, b;
+    Eigen::Vector3d impulse_on_a = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d n_W = Eigen::Vector3d::Zero();  // from b towards a
+    int points = 0;
+  };
+  std::map<std::pair<std::tuple<int, int, int>, std::tuple<int, int, int>>, PairContact> pairs;
+  step_impulse = 0.0;
+  for (const ContactPoint& c : ledger.robot_contacts) {
+    const bool swap = key_of(c.b) < key_of(c.a);
+    const BodyRef& a = swap ? c.b : c.a;
+    const BodyRef& b = swap ? c.a : c.b;
+    PairContact& pc = pairs[{key_of(a), key_of(b)}];
+    pc.a = a;
+    pc.b = b;
+    pc.impulse_on_a += swap ? Eigen::Vector3d(-c.impulse_on_a_W) : c.impulse_on_a_W;
+    pc.p_W += c.p_W;
+    pc.n_W += swap ? Eigen::Vector3d(-c.n_W) : c.n_W;
+    ++pc.points;
+  }
+  for (auto& [key, pc] : pairs) {
+    pc.p_W /= pc.points;
+    if (pc.n_W.norm() > 0) pc.n_W.normalize();
+    auto open = open_hits.find(key);
+    if (open == open_hits.end()) {
+      Hit hit;
+      hit.t_start_s = t - dt;  // the step that ends at t
+      hit.p_first_W = pc.p_W;
+      // Striker: the body moving faster towards the other along the normal.
+      const double a_towards_b = VelocityAt(pc.a, pc.p_W, true).dot(-pc.n_W);
+      const double b_towards_a = VelocityAt(pc.b, pc.p_W, true).dot(pc.n_W);
+      const bool a_strikes = a_towards_b >= b_towards_a;
+      hit.striker = a_strikes ? pc.a : pc.b;
+      hit.struck = a_strikes ? pc.b : pc.a;
+      FillStrikerDetails(&hit, a_strikes ? Eigen::Vector3d(-pc.n_W) : pc.n_W);
+      ledger.hits.push_back(hit);
+      open = open_hits.emplace(key, ledger.hits.size() - 1).first;
+    }
+    Hit& hit = ledger.hits[open->second];
+    hit.impulse_W += hit.struck == pc.a ? pc.impulse_on_a : Eigen::Vector3d(-pc.impulse_on_a);
+    hit.steps += 1;
+    hit.duration_s = hit.steps * dt;
+    step_impulse += pc.impulse_on_a.norm();
+  }
+  // Hits whose pair is no longer in contact end here.
+  for (auto it = open_hits.begin(); it != open_hits.end();) {
+    if (pairs.count(it->first) == 0) {
+      ledger.hits[it->second].open = false;
+      it = open_hits.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  if (!ledger.robot_contacts.empty()) {
+    ledger.log.push_back({steps, t, ledger.robot_contacts});
+  }
+  for (auto& robot : robots) robot.in_contact = false;
+  for (const ContactPoint& c : ledger.robot_contacts) {
+    for (const BodyRef* ref : {&c.a, &c.b}) {
+      if (ref->kind == BodyRef::Kind::kRobot) robots[At(ref->index)].in_contact = true;
+    }
+  }
+}
+
+void Arena::Impl::UpdateStats(double t) {
+  for (BulletRobot& robot : robots) {
+    RobotStats& st = robot.stats;
+    const double height = robot.state.X_WB.translation().z();
+    const double tilt = std::acos(std::clamp(robot.state.X_WB.linear()(2, 2), -1.0, 1.0));
+    st.min_torso_height_m = std::min(st.min_torso_height_m, height);
+    st.max_tilt_rad = std::max(st.max_tilt_rad, tilt);
+    if (!st.fell && (height < kFallHeightFraction * st.start_torso_height_m || tilt > kFallTiltRad)) {
+      st.fell = true;
+      st.fell_at_s = t;
+    }
+    if (robot.in_contact || robot.self_contact) robot.last_contact_t = t;
+    const bool backdriven = t - robot.last_contact_t <= kBackdriveSettle_s;
+    for (int d = 0; d < robot.model->num_dofs(); ++d) {
+      const double speed = std::abs(robot.state.qdot[d]);
+      if (backdriven) {
+        if (speed > st.max_backdriven_rad_s) {
+          st.max_backdriven_rad_s = speed;
+          st.max_backdriven_joint = robot.model->dof_name(d);
+        }
+      } else if (speed > st.max_joint_speed_rad_s) {
+        st.max_joint_speed_rad_s = speed;
+        st.max_joint = robot.model->dof_name(d);
+        st.max_joint_speed_at_s = t;
+      }
+    }
+  }
+}
+
+std::string Arena::Impl::CheckBlowUp(double t) const {
+  const double limit = def.physics.max_link_speed_m_s;
+  for (const BulletRobot& robot : robots) {
+    const RobotState& s = robot.state;
+    const robots::RobotModel& model = *robot.model;
+    auto where = [&](int link) {
+      return "physics blow-up at t = " + FormatTime(t) + " s: robot '" + robot.name + "' link '" +
+             model.link(link).name + "'";
+    };
+    if (!s.X_WB.matrix().allFinite() || !s.v_WB.allFinite() || !s.w_WB.allFinite()) {
+      return where(0) + " has a non-finite pose or velocity";
+    }
+    for (int d = 0; d < model.num_dofs(); ++d) {
+      if (!std::isfinite(s.q[d]) || !std::isfinite(s.qdot[d])) {
+        return where(model.dof_joint(d).child_link) + ": joint '" + model.dof_name(d) +
+               "' is not finite";
+      }
+      if (std::abs(s.qdot[d]) > def.physics.max_joint_speed_rad_s) {
+        std::ostringstream os;
+        os.precision(3);
+        os << where(model.dof_joint(d).child_link) << ": joint '" << model.dof_name(d)
+           << "' turns at " << std::abs(s.qdot[d])
+           << " rad/s (limit physics.max_joint_speed_rad_s = " << def.physics.max_joint_speed_rad_s
+           << ")";
+        return os.str();
+      }
+    }
+    for (const robots::RigidBody& body : robot.bodies.bodies) {
+      const double speed = robots::PointVelocity(model, s.kin, body.link, body.X_LI.translation(),
+                                                 s.v_WB, s.w_WB, s.qdot)
+                               .norm();
+      if (!(speed <= limit)) {
+        std::ostringstream os;
+        os.precision(3);
+        os << where(body.link) << " moves at " << speed << " m/s (limit physics.max_link_speed_m_s = "
+           << limit << ")";
+        return os.str();
+      }
+    }
+  }
+  for (const BulletProp& prop : props) {
+    const double speed = prop.state.v_WP.norm();
+    if (!prop.state.X_WP.matrix().allFinite() || !(speed <= limit)) {
+      return "physics blow-up at t = " + FormatTime(t) + " s: prop '" + prop.name +
+             "' has a non-finite or absurd velocity";
+    }
+  }
+  return "";
+}
+
+Arena::Arena(const ArenaDef& def) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.def = def;
+  const PhysicsDef& physics = def.physics;
+  if (!(physics.step_s > 0.0) || !(def.servo.tick_s > 0.0)) {
+    throw ArenaError("physics.step_s and servo.tick_s must be positive");
+  }
+  const double ratio = def.servo.tick_s / physics.step_s;
+  m.steps_per_tick = static_cast<int>(std::lround(ratio));
+  if (m.steps_per_tick < 1 || std::abs(ratio - m.steps_per_tick) > 1e-9 * ratio) {
+    throw ArenaError("servo.tick_s (" + std::to_string(def.servo.tick_s) +
+                     " s) must be a whole number of physics steps (physics.step_s = " +
+                     std::to_string(physics.step_s) + " s)");
+  }
+  if (!(def.distance_m >= kMinStartDistance_m)) {
+    throw ArenaError("robots.distance_m = " + std::to_string(def.distance_m) +
+                     ": the robots would overlap (at least " + std::to_string(kMinStartDistance_m) +
+                     " m torso to torso)");
+  }
+  for (const BoxerDef& boxer : def.boxers) {
+    if (boxer.model == nullptr) throw ArenaError("boxer '" + boxer.name + "' has no model");
+    if (boxer.q0.size() != boxer.model->num_dofs()) {
+      throw ArenaError("boxer '" + boxer.name + "': start configuration has the wrong size");
+    }
+  }
+
+  m.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+  m.dispatcher = std::make_unique<btCollisionDispatcher>(m.collision_config.get());
+  m.broadphase = std::make_unique<btDbvtBroadphase>();
+  m.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  m.world = std::make_unique<btMultiBodyDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(),
+                                                       m.solver.get(), m.collision_config.get());
+  m.world->setGravity(btVector3(0, 0, -physics.gravity_m_s2));
+  m.world->getSolverInfo().m_numIterations = physics.solver_iterations;
+  m.world->setInternalTickCallback(&Impl::TickCallback, &m, /*isPreTick=*/false);
+
+  m.floor_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
+  btRigidBody::btRigidBodyConstructionInfo floor_info(0.0, nullptr, m.floor_shape.get());
+  floor_info.m_friction = physics.friction;
+  floor_info.m_restitution = physics.restitution;
+  m.floor = std::make_unique<btRigidBody>(floor_info);
+  m.floor->setUserIndex(kUserFloor);
+  m.world->addRigidBody(m.floor.get());
+
+  // Soles on the floor: lift each torso by the depth of its lowest shape.
+  for (int r = 0; r < 2; ++r) {
+    const BoxerDef& boxer = def.boxers[At(r)];
+    const robots::Kinematics kin = [&] {
+      robots::Kinematics k;
+      robots::ForwardKinematics(*boxer.model, Eigen::Isometry3d::Identity(), boxer.q0, &k);
+      return k;
+    }();
+    const double lift = -robots::CollisionBounds(*boxer.model, kin).min.z();
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.translation() << (r == 0 ? 0.0 : def.distance_m), 0.0, lift;
+    if (r == 1) X_WB.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    m.BuildRobot(r, X_WB);
+  }
+  for (const PropDef& prop : def.props) m.BuildProp(prop);
+
+  // Refuse a start in which the robots already touch.
+  m.world->performDiscreteCollisionDetection();
+  m.RecordContacts();
+  for (const ContactPoint& c : m.ledger.robot_contacts) {
+    if (c.distance_m < 0.0 && c.a.kind == BodyRef::Kind::kRobot && c.b.kind == BodyRef::Kind::kRobot) {
+      throw ArenaError("robots overlap at the start (" + BodyName(c.a) + " touches " +
+                       BodyName(c.b) + " at x = " + std::to_string(c.p_W.x()) + ", depth " +
+                       std::to_string(-c.distance_m) +
+                       " m): increase robots.distance_m or change the start poses");
+    }
+  }
+  m.ledger.robot_contacts.clear();
+  m.ledger.floor_contacts.clear();
+}
+
+Arena::~Arena() = default;
+
+void Arena::CommandPose(int r, const Eigen::VectorXd& q_goal) {
+  std::vector<int> dofs(At(model(r).num_dofs()));
+  for (size_t i = 0; i < dofs.size(); ++i) dofs[i] = static_cast<int>(i);
+  impl_->robots.at(At(r)).servo->SetGoal(dofs, q_goal);
+}
+
+void Arena::CommandJoints(int r, const std::vector<int>& dofs, const Eigen::VectorXd& goal) {
+  impl_->robots.at(At(r)).servo->SetGoal(dofs, goal);
+}
+
+void Arena::CommandTrajectory(int r, JointTrajectory trajectory) {
+  impl_->robots.at(At(r)).servo->SetTrajectory(std::move(trajectory));
+}
+
+void Arena::ApplyImpulse(int r, int link, const Eigen::Vector3d& impulse_W) {
+  BulletRobot& robot = impl_->robots.at(At(r));
+  const int body = robot.bodies.body_of_link.at(At(link));
+  // A force held for one step delivers force x dt.
+  const btVector3 force = ToBt(Eigen::Vector3d(impulse_W / impl_->def.physics.step_s));
+  if (body == 0) {
+    robot.multibody->addBaseForce(force);
+  } else {
+    robot.multibody->addLinkForce(body - 1, force);
+  }
+}
+
+StepStatus Arena::Step() {
+  Impl& m = *impl_;
+  if (m.failed) return {false, m.failure};
+  const double dt = m.def.physics.step_s;
+  const double t = m.time_s();
+  for (BulletRobot& robot : m.robots) {
+    if (m.steps % m.steps_per_tick == 0) robot.servo->Tick(t);
+    const Eigen::VectorXd v = robot.servo->MotorVelocity(t + dt, robot.state.q);
+    for (size_t d = 0; d < robot.motors.size(); ++d) {
+      robot.motors[d]->setVelocityTarget(v[static_cast<Eigen::Index>(d)], 1.0);
+      robot.motors[d]->setMaxAppliedImpulse(robot.max_motor_impulse[d]);
+    }
+    robot.previous = robot.state;
+  }
+  for (BulletProp& prop : m.props) prop.previous = prop.state;
+
+  m.world->stepSimulation(dt, 1, dt);
+  ++m.steps;
+  const double t_end = m.time_s();
+  for (BulletRobot& robot : m.robots) m.ReadRobotState(robot);
+  for (BulletProp& prop : m.props) m.ReadPropState(prop);
+
+  const std::string blow_up = m.CheckBlowUp(t_end);
+  if (!blow_up.empty()) {
+    m.failed = true;
+    m.failure = blow_up;
+    return {false, blow_up};
+  }
+  m.UpdateHits();
+  m.UpdateStats(t_end);
+  return {};
+}
+
+double Arena::time_s() const { return impl_->time_s(); }
+std::int64_t Arena::steps() const { return impl_->steps; }
+const ArenaDef& Arena::def() const { return impl_->def; }
+const robots::RobotModel& Arena::model(int r) const { return *impl_->robots.at(At(r)).model; }
+const RobotState& Arena::state(int r) const { return impl_->robots.at(At(r)).state; }
+const PropState& Arena::prop_state(int p) const { return impl_->props.at(At(p)).state; }
+const RobotStats& Arena::stats(int r) const { return impl_->robots.at(At(r)).stats; }
+const ContactLedger& Arena::ledger() const { return impl_->ledger; }
+const Servo& Arena::servo(int r) const { return *impl_->robots.at(At(r)).servo; }
+double Arena::step_contact_impulse_n_s() const { return impl_->step_impulse; }
+
+std::string Arena::BodyName(const BodyRef& body) const {
+  switch (body.kind) {
+    case BodyRef::Kind::kRobot: {
+      const BulletRobot& robot = impl_->robots.at(At(body.index));
+      return robot.name + "/" + robot.model->link(body.link).name;
+    }
+    case BodyRef::Kind::kProp:
+      return "prop:" + impl_->props.at(At(body.index)).name;
+    case BodyRef::Kind::kFloor:
+      break;
+  }
+  return "floor";
+}
+
+}  // namespace naobox::arena

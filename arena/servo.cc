@@ -1,0 +1,87 @@
+#include "naobox/arena/servo.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace naobox::arena {
+
+Servo::Servo(const robots::RobotModel& model, const ServoDef& def, const Eigen::VectorXd& q0)
+    : model_(&model),
+      def_(def),
+      limit_(Eigen::VectorXd::Constant(model.num_dofs(), def.LimitRadPerS())),
+      goal_(q0),
+      previous_(q0),
+      next_(q0),
+      trajectory_of_dof_(static_cast<size_t>(model.num_dofs()), -1) {
+  if (def.use_urdf_velocity_limits) {
+    for (int d = 0; d < model.num_dofs(); ++d) {
+      limit_[d] = std::min(limit_[d], model.dof_joint(d).velocity_rad_s);
+    }
+  }
+}
+
+void Servo::SetGoal(const std::vector<int>& dofs, const Eigen::VectorXd& goal) {
+  for (size_t i = 0; i < dofs.size(); ++i) {
+    goal_[dofs[i]] = goal[static_cast<Eigen::Index>(i)];
+    trajectory_of_dof_[static_cast<size_t>(dofs[i])] = -1;
+  }
+}
+
+void Servo::SetTrajectory(JointTrajectory trajectory) {
+  const int index = static_cast<int>(trajectories_.size());
+  for (int d : trajectory.dofs) trajectory_of_dof_[static_cast<size_t>(d)] = index;
+  trajectories_.push_back(std::move(trajectory));
+}
+
+bool Servo::TrajectoryActive(double t_s) const {
+  for (size_t i = 0; i < trajectories_.size(); ++i) {
+    const JointTrajectory& tr = trajectories_[i];
+    bool drives = false;
+    for (int d : tr.dofs) drives = drives || trajectory_of_dof_[static_cast<size_t>(d)] == static_cast<int>(i);
+    if (drives && t_s <= tr.t_start_s + tr.duration_s() + 1e-9) return true;
+  }
+  return false;
+}
+
+void Servo::Tick(double t_s) {
+  // Goals of trajectory-driven dofs: the sample of this tick once started.
+  for (int d = 0; d < model_->num_dofs(); ++d) {
+    const int index = trajectory_of_dof_[static_cast<size_t>(d)];
+    if (index < 0) continue;
+    const JointTrajectory& tr = trajectories_[static_cast<size_t>(index)];
+    const double k = std::round((t_s - tr.t_start_s) / tr.tick_s);
+    if (k < 0 || tr.samples.empty()) continue;
+    const size_t sample = std::min(static_cast<size_t>(k), tr.samples.size() - 1);
+    const auto column = std::find(tr.dofs.begin(), tr.dofs.end(), d) - tr.dofs.begin();
+    goal_[d] = tr.samples[sample][column];
+  }
+  Eigen::VectorXd goal = goal_;
+  for (int d = 0; d < model_->num_dofs(); ++d) {
+    const robots::Joint& j = model_->dof_joint(d);
+    if (j.mimic_dof >= 0) goal[d] = j.mimic_multiplier * goal[j.mimic_dof] + j.mimic_offset_rad;
+    goal[d] = std::clamp(goal[d], j.lower_rad, j.upper_rad);
+  }
+  previous_ = next_;
+  for (int d = 0; d < model_->num_dofs(); ++d) {
+    const double max_step = limit_[d] * def_.tick_s;
+    next_[d] = previous_[d] + std::clamp(goal[d] - previous_[d], -max_step, max_step);
+  }
+  t_tick_ = t_s;
+}
+
+Eigen::VectorXd Servo::Setpoint(double t_s) const {
+  const double alpha = std::clamp((t_s - t_tick_) / def_.tick_s, 0.0, 1.0);
+  return previous_ + alpha * (next_ - previous_);
+}
+
+Eigen::VectorXd Servo::MotorVelocity(double t_end_s, const Eigen::VectorXd& q) const {
+  const Eigen::VectorXd rate = (next_ - previous_) / def_.tick_s;
+  const Eigen::VectorXd error = Setpoint(t_end_s) - q;
+  Eigen::VectorXd v = rate + error / def_.tracking_time_constant_s;
+  // Past the tick's end the setpoint stops: no feed-forward beyond it.
+  if (t_end_s > t_tick_ + def_.tick_s + 1e-12) v = error / def_.tracking_time_constant_s;
+  for (int d = 0; d < v.size(); ++d) v[d] = std::clamp(v[d], -limit_[d], limit_[d]);
+  return v;
+}
+
+}  // namespace naobox::arena

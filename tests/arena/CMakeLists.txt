@@ -1,0 +1,3 @@
+naobox_test(arena_test
+  SOURCES servo_test.cc arena_test.cc
+  LIBS naobox::arena)
