@@ -366,10 +366,15 @@ void Arena::Impl::FillStrikerDetails(Hit* hit, const Eigen::Vector3d& n_into_str
     const PropState& p = props[At(s.index)].previous;
     hit->striking_point_speed_m_s = p.v_WP.norm();
     hit->limb_momentum_W = p.v_WP * props[At(s.index)].body->getMass();
+    hit->body_momentum_W = hit->limb_momentum_W;
     return;
   }
   const BulletRobot& robot = robots[At(s.index)];
   const RobotState& state = robot.previous;
+  std::vector<int> all(robot.model->links().size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  hit->body_momentum_W =
+      robots::LinearMomentum(*robot.model, state.kin, all, state.v_WB, state.w_WB, state.qdot);
   for (robots::LimbId id : robots::kAllLimbs) {
     const robots::Limb& limb = robot.model->limb(id);
     // The link struck with may be a massless frame's body link; any link of
@@ -386,10 +391,7 @@ void Arena::Impl::FillStrikerDetails(Hit* hit, const Eigen::Vector3d& n_into_str
   }
   // Not a limb (e.g. the torso): the contact point and the whole robot.
   hit->striking_point_speed_m_s = VelocityAt(s, hit->p_first_W, true).norm();
-  std::vector<int> all(robot.model->links().size());
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  hit->limb_momentum_W =
-      robots::LinearMomentum(*robot.model, state.kin, all, state.v_WB, state.w_WB, state.qdot);
+  hit->limb_momentum_W = hit->body_momentum_W;
 }
 
 void Arena::Impl::UpdateHits() {

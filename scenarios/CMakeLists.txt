@@ -1,10 +1,13 @@
 naobox_module(scenarios
-  SOURCES model_command.cc
-  PUBLIC_DEPS naobox::robots
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  SOURCES model_command.cc scenario.cc names.cc simulation.cc strikes.cc runner.cc scene_builder.cc
+          run_commands.cc
+  PUBLIC_DEPS naobox::robots naobox::arena
+  PRIVATE_DEPS naobox::render yaml-cpp nlohmann_json::nlohmann_json)
+# Relative URDF paths in scenarios fall back to the project's bundled models.
+target_compile_definitions(naobox_scenarios PRIVATE NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")
 
 add_executable(naobox main.cc)
 target_compile_options(naobox PRIVATE ${NAOBOX_WARNINGS})
 target_link_libraries(naobox PRIVATE naobox::scenarios CLI11::CLI11)
-# build/naobox, next to nothing else: the command users type.
+# build/naobox: the command users type.
 set_target_properties(naobox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,5 +1,7 @@
 // naobox: the command-line tool. Parsing only; every command lives in the
 // scenarios library so that tests call the same code.
+#include <unistd.h>
+
 #include <iostream>
 #include <string>
 
@@ -21,9 +23,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"
-      "  naobox model robots/nao/nao.urdf\n"
+      "  naobox run scenarios/default.yaml             # frames and report into out/default/\n"
+      "  naobox run scenarios/stand.yaml --no-frames   # physics only\n"
+      "  naobox validate scenarios/table1/straight.yaml\n"
+      "  naobox table                                  # the report's Table I, measured\n"
       "  naobox model robots/nao/nao.urdf --json\n"
-      "Run 'naobox <command> --help' for a command's options.");
+      "Run 'naobox <command> --help' for a command's options; docs/ has the guide.");
 
   ModelCommandOptions model_options;
   CLI::App* model = app.add_subcommand(
@@ -33,6 +38,34 @@ int main(int argc, char** argv) {
   model->add_flag("--json", model_options.json,
                   "JSON output, with every link origin in the zero pose (torso at the origin)");
   model->footer("Example:\n  naobox model robots/nao/nao.urdf --json > nao.json");
+
+  RunCommandOptions run_options;
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario headless: writes DIR/report.json, DIR/timeseries.csv and "
+             "DIR/frames/frame_000001.png ... (DIR defaults to out/<scenario name>).");
+  run->add_option("SCENARIO", run_options.scenario_path, "scenario YAML file")->required();
+  run->add_option("--out", run_options.out_dir, "output folder (default out/<scenario name>)");
+  run->add_flag("--no-frames", run_options.no_frames, "do not render frames (physics and report only)");
+  run->add_option("--fps", run_options.fps, "frames per simulated second (default: the scenario's, 30)");
+  run->add_option("--size", run_options.size, "frame size WIDTHxHEIGHT (default: the scenario's, 640x480)");
+  run->add_option("--camera", run_options.camera,
+                  "side, front, overhead, attacker or orbit (default: the scenario's, side)");
+  run->add_flag("--video", run_options.video, "also make fight.mp4 with ffmpeg, when it is installed");
+  run->add_flag("--profile", run_options.profile, "print where the wall-clock time went");
+  run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
+  run->footer(
+      "Examples:\n"
+      "  naobox run scenarios/default.yaml\n"
+      "  naobox run scenarios/stand.yaml --no-frames --out /tmp/stand\n"
+      "  naobox run scenarios/default.yaml --camera orbit --size 1280x720 --video");
+
+  ValidateCommandOptions validate_options;
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Check a scenario (syntax, fields, ranges, names, action order, start poses) "
+                  "without running it.");
+  validate->add_option("SCENARIO", validate_options.scenario_path, "scenario YAML file")->required();
+  validate->add_flag("-q,--quiet", validate_options.quiet, "print nothing but errors");
+  validate->footer("Example:\n  naobox validate my_fight.yaml && naobox run my_fight.yaml");
 
   try {
     app.parse(argc, argv);
@@ -44,5 +77,10 @@ int main(int argc, char** argv) {
   }
 
   if (model->parsed()) return RunModelCommand(model_options, std::cout, std::cerr);
+  if (run->parsed()) {
+    run_options.progress = ::isatty(STDERR_FILENO) != 0;
+    return RunRunCommand(run_options, std::cout, std::cerr);
+  }
+  if (validate->parsed()) return RunValidateCommand(validate_options, std::cout, std::cerr);
   return kExitBadInput;
 }

@@ -46,6 +46,7 @@ struct Hit {
   std::string limb;                  // the striking limb ("RArm"), empty if none
   double striking_point_speed_m_s = 0.0;  // its tip frame (fist, sole); else the contact point
   Eigen::Vector3d limb_momentum_W = Eigen::Vector3d::Zero();  // sum m v of the limb's links
+  Eigen::Vector3d body_momentum_W = Eigen::Vector3d::Zero();  // sum m v of the whole striker
   double closing_speed_m_s = 0.0;    // relative normal speed at the contact point
 
   double impulse_n_s() const { return impulse_W.norm(); }

@@ -17,4 +17,24 @@ struct ModelCommandOptions {
 };
 int RunModelCommand(const ModelCommandOptions& options, std::ostream& out, std::ostream& err);
 
+struct RunCommandOptions {
+  std::string scenario_path;
+  std::string out_dir;
+  bool no_frames = false;
+  int fps = 0;           // 0: the scenario's
+  std::string size;      // "WxH"; empty: the scenario's
+  std::string camera;    // empty: the scenario's
+  bool quiet = false;
+  bool progress = false;  // the CLI sets it when stderr is a terminal
+  bool video = false;
+  bool profile = false;
+};
+int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err);
+
+struct ValidateCommandOptions {
+  std::string scenario_path;
+  bool quiet = false;
+};
+int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out, std::ostream& err);
+
 }  // namespace naobox::scenarios

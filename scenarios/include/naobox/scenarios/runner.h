@@ -1,0 +1,41 @@
+// Runs a scenario headless and writes its outputs: report.json,
+// timeseries.csv and frames/frame_000001.png ... (docs/report.md).
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "naobox/scenarios/scenario.h"
+
+namespace naobox::scenarios {
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // empty: out/<scenario name> in the working directory
+  // Command-line overrides of the scenario's output section.
+  std::optional<bool> frames;
+  std::optional<int> fps;
+  std::optional<int> width, height;
+  std::optional<std::string> camera;
+  bool progress = false;  // a progress line on `log` (the CLI sets it when stderr is a terminal)
+  bool quiet = false;     // nothing on `log` but errors
+  bool video = false;     // fight.mp4 from the frames with ffmpeg, when installed
+  bool profile = false;   // wall-clock split of physics, rendering and encoding on `log`
+};
+
+struct RunResult {
+  int exit_code = 0;  // 0 ok, 1 run failure (physics blow-up, I/O during the run), 2 bad input
+  std::string error;
+  std::filesystem::path out_dir;
+  int frames = 0;
+};
+
+// Validates the options against the scenario (bad input: exit 2, nothing
+// written), prepares the output folder (unwritable: exit 2 before any
+// simulation), runs, and writes the outputs. report.json is written last,
+// through a temporary name, so a run that did not finish never leaves one
+// that looks complete.
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::ostream& log);
+
+}  // namespace naobox::scenarios

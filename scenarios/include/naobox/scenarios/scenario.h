@@ -1,0 +1,113 @@
+// A fight scenario: what the YAML file says, validated, with every default
+// filled in. docs/scenarios.md documents each field, its unit, default and range.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "naobox/arena/arena.h"
+
+namespace naobox::scenarios {
+
+// Bad scenario input. what() reads "<file>:<line>:<column>: error: <field>: <reason>".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Where a value came from in the file (1-based; 0 when not from the file).
+struct SourceLocation {
+  int line = 0;
+  int column = 0;
+};
+
+struct RobotSpec {
+  std::filesystem::path urdf;  // resolved, absolute
+  std::string urdf_field;      // as written, for messages
+  std::string pose = "guard";  // start pose name
+  std::map<std::string, double> joints_deg;  // start overrides by joint name, degrees
+  SourceLocation location;
+};
+
+struct PoseAction {
+  std::string pose;                          // empty: only joints_deg
+  std::map<std::string, double> joints_deg;  // degrees
+};
+
+struct PunchAction {
+  std::string limb = "RArm";
+  std::string target = "head";
+  std::string planner = "straight";
+  std::string timing = "bezier";
+};
+
+struct StepStrikeAction {
+  std::string limb = "RArm";
+  std::string target = "head";
+  double step_m = 0.04;
+  std::string lead = "opposite";  // lead hand relative to the stepping foot: same | opposite
+  std::string planner = "straight";
+  std::string timing = "bezier";
+};
+
+struct KickAction {
+  std::string limb = "RLeg";
+  std::string target = "torso";
+  std::string timing = "bezier";
+};
+
+struct Action {
+  enum class Kind { kPose, kPunch, kStepStrike, kKick };
+  double at_s = 0.0;
+  int robot = 0;  // 0 red, 1 blue
+  Kind kind = Kind::kPose;
+  PoseAction pose;
+  PunchAction punch;
+  StepStrikeAction step_strike;
+  KickAction kick;
+  SourceLocation location;
+};
+
+struct OutputSpec {
+  bool frames = true;
+  int fps = 30;
+  int width = 640;
+  int height = 480;
+  std::string camera = "side";
+  bool timeseries = true;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name;
+  std::string description;
+  double duration_s = 3.0;
+  long long seed = 1;
+  arena::PhysicsDef physics;
+  arena::ServoDef servo;
+  double distance_m = 0.32;
+  RobotSpec robots[2];
+  std::vector<Action> actions;
+  OutputSpec output;
+};
+
+// The names used in scenario files.
+inline constexpr const char* kRobotNames[2] = {"red", "blue"};
+
+// Reads and validates a scenario file: syntax, keys, types, ranges, names of
+// limbs, targets, joints, poses, planners and cameras, action order. Robot
+// models are loaded to check joint names. Throws ScenarioError (or
+// robots::ModelError for a broken URDF) with the location.
+Scenario LoadScenario(const std::filesystem::path& file);
+
+// Same, from text; `file` names it in messages and anchors relative paths.
+Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& file);
+
+// Where bundled models and scenarios live (the source tree this binary was built from).
+std::filesystem::path ProjectDir();
+
+}  // namespace naobox::scenarios

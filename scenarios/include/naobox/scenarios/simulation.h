@@ -1,0 +1,75 @@
+// A scenario running in the arena: start poses, actions dispatched at their
+// times (poses, punches, step-and-strike, kicks), strikes measured, and the
+// report built. The runner adds files, frames and progress around it; tests
+// and benchmarks use it directly.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "naobox/arena/arena.h"
+#include "naobox/scenarios/scenario.h"
+
+namespace naobox::scenarios {
+
+// What became of one punch / step-and-strike / kick action.
+struct StrikeRecord {
+  const Action* action = nullptr;
+  std::string kind;  // "punch", "step_strike", "kick"
+  int robot = 0;
+  std::string limb, target, planner, timing;
+  bool planned = false;          // the planner produced a motion
+  std::string plan_status;       // "reached target", "iteration cap", ...
+  int waypoints = 0;             // raw planner waypoints
+  int feature_waypoints = 0;
+  int trajectory_ticks = 0;
+  double t_start_s = 0.0;
+  Eigen::Vector3d attack_direction_W = Eigen::Vector3d::UnitX();
+  // Measured at the striking limb's first contact with the opponent:
+  bool contact = false;
+  bool hit = false;      // that contact is on the target
+  bool blocked = false;  // that contact is on the opponent's arm
+  std::string struck_link;
+  int hit_index = -1;    // into the ledger's hits
+  double t_contact_s = 0.0;
+  double fist_speed_m_s = 0.0;
+  double limb_momentum_kg_m_s = 0.0;  // sum m v of the limb along the attack direction
+  double contact_impulse_n_s = 0.0;
+  Eigen::Vector3d contact_impulse_W = Eigen::Vector3d::Zero();
+  double body_momentum_kg_m_s = 0.0;  // whole attacker along the attack direction
+  // Step-and-strike and kicks: did the striker stay up afterwards?
+  std::string note;
+};
+
+class Simulation {
+ public:
+  // Loads the models and builds the arena. Throws ScenarioError,
+  // robots::ModelError or arena::ArenaError for a setup that cannot run.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Dispatches the actions due, advances one physics step and updates the
+  // strikes. Returns the arena's status (a blow-up stops the run).
+  arena::StepStatus Step();
+  bool done() const;  // duration reached
+  // Runs to the end; returns the first failure, if any.
+  arena::StepStatus RunToEnd();
+
+  const Scenario& scenario() const;
+  const arena::Arena& arena() const;
+  const std::vector<StrikeRecord>& strikes() const;
+
+  // report.json (DESIGN.md's contract, docs/report.md): deterministic, no
+  // wall-clock figures. `error` non-empty marks the run as failed.
+  std::string ReportJson(const std::string& error = "", int frames = 0,
+                         const std::string& frames_dir = "") const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naobox::scenarios

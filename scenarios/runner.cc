@@ -1,0 +1,335 @@
+#include "naobox/scenarios/runner.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "naobox/render/camera.h"
+#include "naobox/render/png_writer.h"
+#include "naobox/render/renderer.h"
+#include "naobox/robots/kinematics.h"
+#include "naobox/scenarios/names.h"
+#include "naobox/scenarios/simulation.h"
+#include "scene_builder.h"
+
+extern char** environ;
+
+namespace naobox::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Writes `text` to `path` through a temporary name in the same folder, so
+// that readers never see a half-written file.
+void WriteAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
+  }
+  fs::rename(tmp, path);
+}
+
+// The folder must take files: try one before any simulation starts.
+std::string CheckWritable(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot create output folder " + dir.string() + ": " + ec.message();
+  const fs::path probe = dir / ".naobox-write-test";
+  {
+    std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+    out << "x";
+    out.flush();
+    if (!out) return "output folder " + dir.string() + " is not writable";
+  }
+  fs::remove(probe, ec);
+  return "";
+}
+
+// Outputs of an earlier run in the same folder would look like this run's.
+void RemoveStaleOutputs(const fs::path& dir) {
+  std::error_code ec;
+  for (const char* name : {"report.json", "report.json.tmp", "timeseries.csv", "timeseries.csv.partial", "fight.mp4"}) {
+    fs::remove(dir / name, ec);
+  }
+  const fs::path frames = dir / "frames";
+  if (fs::is_directory(frames, ec)) {
+    for (const auto& entry : fs::directory_iterator(frames, ec)) {
+      const std::string n = entry.path().filename().string();
+      if (n.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path(), ec);
+    }
+  }
+}
+
+bool OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+// ffmpeg with an argument vector (no shell). Returns an error message or "".
+std::string MakeVideo(const fs::path& frames_dir, int fps, const fs::path& video) {
+  const std::string pattern = (frames_dir / "frame_%06d.png").string();
+  const std::string rate = std::to_string(fps);
+  const std::string out = video.string();
+  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate, "-i", pattern,
+                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0) {
+    return "could not start ffmpeg";
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return "ffmpeg failed (status " + std::to_string(WEXITSTATUS(status)) + ")";
+  }
+  return "";
+}
+
+class Timeseries {
+ public:
+  explicit Timeseries(const fs::path& path) : path_(path), partial_(path.string() + ".partial") {
+    out_.open(partial_, std::ios::binary | std::ios::trunc);
+    out_ << "t_s";
+    for (const char* r : kRobotNames) {
+      out_ << ',' << r << "_torso_height_m," << r << "_lfist_speed_m_s," << r << "_rfist_speed_m_s,"
+           << r << "_max_joint_speed_rad_s";
+    }
+    out_ << ",contact_impulse_n_s\n";
+  }
+  void Row(const arena::Arena& a) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4f", a.time_s());
+    out_ << buf;
+    for (int r = 0; r < 2; ++r) {
+      const robots::RobotModel& m = a.model(r);
+      const arena::RobotState& s = a.state(r);
+      std::snprintf(buf, sizeof buf, ",%.6f", s.X_WB.translation().z());
+      out_ << buf;
+      for (robots::LimbId id : {robots::LimbId::kLArm, robots::LimbId::kRArm}) {
+        const double v = robots::PointVelocity(m, s.kin, m.limb(id).tip_link, Eigen::Vector3d::Zero(),
+                                               s.v_WB, s.w_WB, s.qdot)
+                             .norm();
+        std::snprintf(buf, sizeof buf, ",%.6f", v);
+        out_ << buf;
+      }
+      std::snprintf(buf, sizeof buf, ",%.6f", s.qdot.cwiseAbs().maxCoeff());
+      out_ << buf;
+    }
+    std::snprintf(buf, sizeof buf, ",%.6g\n", a.step_contact_impulse_n_s());
+    out_ << buf;
+  }
+  void Finish() {
+    out_.flush();
+    out_.close();
+    if (!out_) throw std::runtime_error(partial_.string() + ": write failed");
+    fs::rename(partial_, path_);
+  }
+
+ private:
+  fs::path path_, partial_;
+  std::ofstream out_;
+};
+
+class Progress {
+ public:
+  Progress(std::ostream& log, bool enabled, double duration)
+      : log_(log), enabled_(enabled), duration_(duration), start_(Clock::now()) {}
+  void Update(double t, int frames, bool force = false) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double wall = Seconds(now - start_);
+    const int width = 24;
+    const int filled = static_cast<int>(width * std::min(1.0, t / duration_));
+    std::ostringstream os;
+    os << "\r  [" << std::string(static_cast<size_t>(filled), '#')
+       << std::string(static_cast<size_t>(width - filled), '.') << "] t " << std::fixed
+       << std::setprecision(2) << t << " / " << duration_ << " s  " << std::setprecision(1)
+       << (wall > 0 ? t / wall : 0.0) << "x real time  " << frames << " frames   ";
+    log_ << os.str() << std::flush;
+  }
+  void Done() {
+    if (enabled_) log_ << "\n";
+  }
+
+ private:
+  std::ostream& log_;
+  bool enabled_;
+  double duration_;
+  Clock::time_point start_, last_{};
+};
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::ostream& log) {
+  RunResult result;
+  auto bad_input = [&](const std::string& message) {
+    result.exit_code = 2;
+    result.error = message;
+    return result;
+  };
+
+  OutputSpec out = scenario.output;
+  if (options.frames) out.frames = *options.frames;
+  if (options.fps) {
+    if (*options.fps < 1 || *options.fps > 240) return bad_input("--fps: must be in [1, 240]");
+    out.fps = *options.fps;
+  }
+  if (options.width) out.width = *options.width;
+  if (options.height) out.height = *options.height;
+  if (out.width < 16 || out.width > 4096 || out.height < 16 || out.height > 4096) {
+    return bad_input("--size: width and height must be in [16, 4096] pixels");
+  }
+  if (options.camera) {
+    if (!render::ParseCameraPreset(*options.camera)) {
+      std::string names;
+      for (const auto& n : CameraNames()) names += (names.empty() ? "" : ", ") + n;
+      return bad_input("--camera: unknown camera '" + *options.camera + "' (expected one of " + names + ")");
+    }
+    out.camera = *options.camera;
+  }
+  if (options.video && !out.frames) return bad_input("--video needs frames (drop --no-frames)");
+
+  // Everything that can be wrong with the input is found before any file is written.
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(scenario);
+  } catch (const std::exception& e) {
+    return bad_input(scenario.file.string() + ": error: " + e.what());
+  }
+
+  result.out_dir = options.out_dir.empty() ? fs::path("out") / scenario.name : options.out_dir;
+  if (const std::string why = CheckWritable(result.out_dir); !why.empty()) return bad_input(why);
+  RemoveStaleOutputs(result.out_dir);
+
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::PngSequenceWriter> writer;
+  const fs::path frames_dir = result.out_dir / "frames";
+  try {
+    if (out.frames) {
+      render::RenderOptions ro;
+      ro.width = out.width;
+      ro.height = out.height;
+      ro.camera = *render::ParseCameraPreset(out.camera);
+      renderer = std::make_unique<render::Renderer>(ro);
+      writer = std::make_unique<render::PngSequenceWriter>(frames_dir);
+    }
+  } catch (const std::exception& e) {
+    result.exit_code = 1;
+    result.error = std::string("renderer: ") + e.what();
+    return result;
+  }
+
+  std::unique_ptr<Timeseries> timeseries;
+  if (out.timeseries) timeseries = std::make_unique<Timeseries>(result.out_dir / "timeseries.csv");
+
+  if (!options.quiet) {
+    log << "naobox: running '" << scenario.name << "' (" << scenario.duration_s << " s";
+    if (out.frames) log << ", frames " << out.width << "x" << out.height << " at " << out.fps << " fps, camera " << out.camera;
+    log << ") into " << result.out_dir.string() << "\n";
+  }
+
+  Progress progress(log, options.progress && !options.quiet, scenario.duration_s);
+  const int total_frames = out.frames ? static_cast<int>(std::floor(scenario.duration_s * out.fps + 1e-9)) : 0;
+  const double half_step = 0.5 * scenario.physics.step_s;
+  double physics_s = 0.0, render_s = 0.0, encode_s = 0.0;
+  const auto wall_start = Clock::now();
+  render::Image image;
+  std::string failure;
+  try {
+    while (!sim->done()) {
+      const auto t0 = Clock::now();
+      const arena::StepStatus status = sim->Step();
+      physics_s += Seconds(Clock::now() - t0);
+      if (!status.ok) {
+        failure = status.error;
+        break;
+      }
+      const arena::Arena& a = sim->arena();
+      if (timeseries) timeseries->Row(a);
+      // Frame k shows the state at t = k / fps.
+      while (result.frames < total_frames &&
+             a.time_s() + half_step >= static_cast<double>(result.frames + 1) / out.fps) {
+        const auto t1 = Clock::now();
+        renderer->Render(BuildScene(a, scenario.name), &image);
+        const auto t2 = Clock::now();
+        image = writer->Write(std::move(image));
+        encode_s += Seconds(Clock::now() - t2);
+        render_s += Seconds(t2 - t1);
+        ++result.frames;
+      }
+      progress.Update(a.time_s(), result.frames);
+    }
+    progress.Update(sim->arena().time_s(), result.frames, true);
+    progress.Done();
+    if (writer) {
+      const auto t3 = Clock::now();
+      writer->Finish();
+      encode_s += Seconds(Clock::now() - t3);
+    }
+    if (timeseries) timeseries->Finish();
+  } catch (const std::exception& e) {
+    progress.Done();
+    failure = std::string("output: ") + e.what();
+  }
+
+  const std::string frames_rel = out.frames ? "frames" : "";
+  WriteAtomically(result.out_dir / "report.json", sim->ReportJson(failure, result.frames, frames_rel));
+  if (!failure.empty()) {
+    result.exit_code = 1;
+    result.error = failure;
+    return result;
+  }
+
+  if (options.video) {
+    if (!OnPath("ffmpeg")) {
+      log << "naobox: --video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in "
+          << frames_dir.string() << "\n";
+    } else if (const std::string why = MakeVideo(frames_dir, out.fps, result.out_dir / "fight.mp4"); !why.empty()) {
+      log << "naobox: --video: " << why << "; the PNG frames are in " << frames_dir.string() << "\n";
+    } else if (!options.quiet) {
+      log << "naobox: wrote " << (result.out_dir / "fight.mp4").string() << "\n";
+    }
+  }
+
+  if (options.profile) {
+    const double wall = Seconds(Clock::now() - wall_start);
+    const double steps = static_cast<double>(sim->arena().steps());
+    log << std::fixed << std::setprecision(3) << "profile: wall " << wall << " s, physics " << physics_s
+        << " s (" << std::setprecision(0) << steps / physics_s << " steps/s, " << std::setprecision(2)
+        << sim->arena().time_s() / physics_s << "x real time), render " << std::setprecision(3)
+        << render_s << " s, png hand-off " << encode_s << " s, " << result.frames << " frames\n";
+  }
+  if (!options.quiet) {
+    const arena::Arena& a = sim->arena();
+    log << "naobox: done: " << a.ledger().hits.size() << " hits, " << sim->strikes().size()
+        << " strikes; red " << (a.stats(0).fell ? "fell" : "standing") << ", blue "
+        << (a.stats(1).fell ? "fell" : "standing") << "; report " << (result.out_dir / "report.json").string()
+        << "\n";
+  }
+  return result;
+}
+
+}  // namespace naobox::scenarios

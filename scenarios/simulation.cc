@@ -1,0 +1,231 @@
+#include "naobox/scenarios/simulation.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "naobox/robots/poses.h"
+#include "strikes.h"
+
+namespace naobox::scenarios {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Eigen::VectorXd StartPose(const robots::RobotModel& model, const RobotSpec& spec) {
+  Eigen::VectorXd q;
+  robots::NamedPose(model, spec.pose, &q);
+  for (const auto& [joint, deg] : spec.joints_deg) q[model.FindDof(joint)] = deg * kDegToRad;
+  robots::ApplyMimic(model, &q);
+  return robots::ClampToLimits(model, q);
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  Scenario scenario;
+  std::vector<std::unique_ptr<robots::RobotModel>> models;
+  std::unique_ptr<arena::Arena> arena;
+  size_t next_action = 0;
+  std::int64_t total_steps = 0;
+  StrikeTracker strikes;
+
+  void Dispatch(const Action& action);
+};
+
+void Simulation::Impl::Dispatch(const Action& action) {
+  const int r = action.robot;
+  const robots::RobotModel& model = *models[static_cast<size_t>(r)];
+  switch (action.kind) {
+    case Action::Kind::kPose: {
+      // A named pose sets every joint; joints_deg alone moves only those joints.
+      std::vector<int> dofs;
+      Eigen::VectorXd goal;
+      if (!action.pose.pose.empty()) {
+        robots::NamedPose(model, action.pose.pose, &goal);
+        for (int d = 0; d < model.num_dofs(); ++d) dofs.push_back(d);
+      } else {
+        goal = arena->state(r).q;
+      }
+      for (const auto& [joint, deg] : action.pose.joints_deg) {
+        const int d = model.FindDof(joint);
+        goal[d] = deg * kDegToRad;
+        if (std::find(dofs.begin(), dofs.end(), d) == dofs.end()) dofs.push_back(d);
+      }
+      Eigen::VectorXd selected(static_cast<Eigen::Index>(dofs.size()));
+      for (size_t i = 0; i < dofs.size(); ++i) selected[static_cast<Eigen::Index>(i)] = goal[dofs[i]];
+      arena->CommandJoints(r, dofs, selected);
+      break;
+    }
+    case Action::Kind::kPunch:
+    case Action::Kind::kStepStrike:
+    case Action::Kind::kKick:
+      strikes.Start(action, arena.get());
+      break;
+  }
+}
+
+Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.scenario = scenario;
+  arena::ArenaDef def;
+  def.physics = scenario.physics;
+  def.servo = scenario.servo;
+  def.distance_m = scenario.distance_m;
+  for (int r = 0; r < 2; ++r) {
+    m.models.push_back(std::make_unique<robots::RobotModel>(
+        robots::RobotModel::LoadFile(scenario.robots[r].urdf)));
+    def.boxers[static_cast<size_t>(r)] = {m.models.back().get(), kRobotNames[r],
+                                          StartPose(*m.models.back(), scenario.robots[r])};
+  }
+  m.arena = std::make_unique<arena::Arena>(def);
+  m.total_steps = std::llround(scenario.duration_s / scenario.physics.step_s);
+}
+
+Simulation::~Simulation() = default;
+
+arena::StepStatus Simulation::Step() {
+  Impl& m = *impl_;
+  const double t = m.arena->time_s();
+  const double half_step = 0.5 * m.scenario.physics.step_s;
+  while (m.next_action < m.scenario.actions.size() &&
+         m.scenario.actions[m.next_action].at_s <= t + half_step) {
+    m.Dispatch(m.scenario.actions[m.next_action]);
+    ++m.next_action;
+  }
+  const arena::StepStatus status = m.arena->Step();
+  if (status.ok) m.strikes.Update(*m.arena);
+  return status;
+}
+
+bool Simulation::done() const { return impl_->arena->steps() >= impl_->total_steps; }
+
+arena::StepStatus Simulation::RunToEnd() {
+  while (!done()) {
+    const arena::StepStatus s = Step();
+    if (!s.ok) return s;
+  }
+  return {};
+}
+
+const Scenario& Simulation::scenario() const { return impl_->scenario; }
+const arena::Arena& Simulation::arena() const { return *impl_->arena; }
+const std::vector<StrikeRecord>& Simulation::strikes() const { return impl_->strikes.records(); }
+
+std::string Simulation::ReportJson(const std::string& error, int frames,
+                                   const std::string& frames_dir) const {
+  const Impl& m = *impl_;
+  const arena::Arena& a = *m.arena;
+  Json j;
+  j["scenario"] = m.scenario.name;
+  j["status"] = error.empty() ? "ok" : "failed";
+  j["error"] = error.empty() ? Json(nullptr) : Json(error);
+  j["duration_s"] = m.scenario.duration_s;
+  j["simulated_s"] = a.time_s();
+  j["steps"] = a.steps();
+  j["seed"] = m.scenario.seed;
+  j["physics"] = {{"step_s", m.scenario.physics.step_s},
+                  {"solver_iterations", m.scenario.physics.solver_iterations},
+                  {"friction", m.scenario.physics.friction},
+                  {"gravity_m_s2", m.scenario.physics.gravity_m_s2}};
+  j["distance_m"] = m.scenario.distance_m;
+
+  // Servo compliance over both robots, then per robot.
+  Json servo;
+  servo["limit_rad_s"] = m.scenario.servo.LimitRadPerS();
+  servo["tick_s"] = m.scenario.servo.tick_s;
+  servo["max_step_deg"] = m.scenario.servo.max_step_deg;
+  int worst = a.stats(0).max_joint_speed_rad_s >= a.stats(1).max_joint_speed_rad_s ? 0 : 1;
+  servo["max_joint_speed_rad_s"] = a.stats(worst).max_joint_speed_rad_s;
+  servo["max_joint"] = a.stats(worst).max_joint.empty() ? Json(nullptr)
+                                                         : Json(std::string(kRobotNames[worst]) + "/" + a.stats(worst).max_joint);
+  const int worst_back = a.stats(0).max_backdriven_rad_s >= a.stats(1).max_backdriven_rad_s ? 0 : 1;
+  servo["max_backdriven_rad_s"] = a.stats(worst_back).max_backdriven_rad_s;
+  servo["max_backdriven_joint"] =
+      a.stats(worst_back).max_backdriven_joint.empty()
+          ? Json(nullptr)
+          : Json(std::string(kRobotNames[worst_back]) + "/" + a.stats(worst_back).max_backdriven_joint);
+  servo["within_limit"] = std::max(a.stats(0).max_joint_speed_rad_s, a.stats(1).max_joint_speed_rad_s) <=
+                          1.02 * m.scenario.servo.LimitRadPerS();
+  j["servo"] = servo;
+
+  Json robots_json;
+  for (int r = 0; r < 2; ++r) {
+    const arena::RobotStats& st = a.stats(r);
+    const arena::RobotState& s = a.state(r);
+    Json rj;
+    rj["urdf"] = m.scenario.robots[r].urdf_field;
+    rj["start_pose"] = m.scenario.robots[r].pose;
+    rj["fell"] = st.fell;
+    rj["fell_at_s"] = st.fell_at_s ? Json(*st.fell_at_s) : Json(nullptr);
+    rj["start_torso_height_m"] = st.start_torso_height_m;
+    rj["min_torso_height_m"] = st.min_torso_height_m;
+    rj["final_torso_height_m"] = s.X_WB.translation().z();
+    rj["max_tilt_deg"] = st.max_tilt_rad / kDegToRad;
+    rj["final_torso_position_m"] = Vec(s.X_WB.translation());
+    rj["servo"] = {{"max_joint_speed_rad_s", st.max_joint_speed_rad_s},
+                   {"max_joint", st.max_joint.empty() ? Json(nullptr) : Json(st.max_joint)},
+                   {"max_joint_speed_at_s", st.max_joint_speed_at_s},
+                   {"max_backdriven_rad_s", st.max_backdriven_rad_s},
+                   {"max_backdriven_joint", st.max_backdriven_joint.empty() ? Json(nullptr) : Json(st.max_backdriven_joint)}};
+    robots_json[kRobotNames[r]] = rj;
+  }
+  j["robots"] = robots_json;
+
+  Json strikes = Json::array();
+  for (const StrikeRecord& s : m.strikes.records()) {
+    Json sj;
+    sj["kind"] = s.kind;
+    sj["robot"] = kRobotNames[s.robot];
+    sj["at_s"] = s.action->at_s;
+    sj["limb"] = s.limb;
+    sj["target"] = s.target;
+    sj["planner"] = s.planner;
+    sj["timing"] = s.timing;
+    sj["planned"] = s.planned;
+    sj["plan_status"] = s.plan_status;
+    sj["waypoints"] = s.waypoints;
+    sj["feature_waypoints"] = s.feature_waypoints;
+    sj["trajectory_ticks"] = s.trajectory_ticks;
+    sj["attack_direction"] = Vec(s.attack_direction_W);
+    sj["hit"] = s.hit;
+    sj["blocked"] = s.blocked;
+    sj["struck_link"] = s.contact ? Json(s.struck_link) : Json(nullptr);
+    sj["t_contact_s"] = s.contact ? Json(s.t_contact_s) : Json(nullptr);
+    sj["fist_speed_m_s"] = s.fist_speed_m_s;
+    sj["limb_momentum_kg_m_s"] = s.limb_momentum_kg_m_s;
+    sj["body_momentum_kg_m_s"] = s.body_momentum_kg_m_s;
+    sj["contact_impulse_kg_m_s"] = s.contact_impulse_n_s;
+    sj["contact_impulse_vec"] = Vec(s.contact_impulse_W);
+    if (!s.note.empty()) sj["note"] = s.note;
+    strikes.push_back(sj);
+  }
+  j["strikes"] = strikes;
+
+  Json hits = Json::array();
+  for (const arena::Hit& h : a.ledger().hits) {
+    Json hj;
+    hj["striking_link"] = a.BodyName(h.striker);
+    hj["struck_link"] = a.BodyName(h.struck);
+    hj["t_start_s"] = h.t_start_s;
+    hj["duration_s"] = h.duration_s;
+    hj["impulse_kg_m_s"] = h.impulse_n_s();
+    hj["impulse_vec"] = Vec(h.impulse_W);
+    hj["limb"] = h.limb.empty() ? Json(nullptr) : Json(h.limb);
+    hj["striking_point_speed_m_s"] = h.striking_point_speed_m_s;
+    hj["limb_momentum_kg_m_s"] = h.limb_momentum_along_impulse();
+    hj["closing_speed_m_s"] = h.closing_speed_m_s;
+    hj["contact_point_m"] = Vec(h.p_first_W);
+    hits.push_back(hj);
+  }
+  j["hits"] = hits;
+  j["frames"] = {{"count", frames}, {"dir", frames_dir.empty() ? Json(nullptr) : Json(frames_dir)}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace naobox::scenarios
