@@ -1,0 +1,153 @@
+// The bundled scenarios are the fixtures: each validates and runs headless;
+// the outputs follow the report contract; runs are bit-identical.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "naobox/scenarios/commands.h"
+#include "naobox/scenarios/scenario.h"
+
+namespace naobox::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::vector<fs::path> BundledScenarios() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(NAOBOX_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ScenarioRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("naobox_run_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int Run(const fs::path& scenario, const fs::path& out, bool frames, std::string* err = nullptr) {
+    RunCommandOptions o;
+    o.scenario_path = scenario.string();
+    o.out_dir = out.string();
+    o.no_frames = !frames;
+    o.quiet = true;
+    std::ostringstream so, se;
+    const int status = RunRunCommand(o, so, se);
+    if (err) *err = se.str();
+    return status;
+  }
+  fs::path dir_;
+};
+
+TEST_F(ScenarioRunTest, EveryBundledScenarioValidates) {
+  const auto files = BundledScenarios();
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    std::ostringstream o, e;
+    EXPECT_EQ(RunValidateCommand({f.string(), true}, o, e), kExitOk) << f << "\n" << e.str();
+    // Each documents itself in one line at its top.
+    EXPECT_EQ(Read(f).rfind("# ", 0), 0u) << f << " has no one-line description at its top";
+  }
+}
+
+TEST_F(ScenarioRunTest, EveryBundledScenarioRunsHeadless) {
+  for (const auto& f : BundledScenarios()) {
+    const fs::path out = dir_ / f.stem();
+    std::string err;
+    ASSERT_EQ(Run(f, out, false, &err), kExitOk) << f << "\n" << err;
+    const Json report = Json::parse(Read(out / "report.json"));
+    EXPECT_EQ(report["status"], "ok") << f;
+    EXPECT_TRUE(report["servo"]["within_limit"].get<bool>()) << f << ": " << report["servo"].dump();
+    for (const char* robot : {"red", "blue"}) {
+      EXPECT_FALSE(report["robots"][robot]["fell"].get<bool>()) << f << " " << robot;
+    }
+  }
+}
+
+TEST_F(ScenarioRunTest, StandRunTwiceGivesByteIdenticalReports) {
+  const fs::path stand = fs::path(NAOBOX_SOURCE_DIR) / "scenarios/stand.yaml";
+  ASSERT_EQ(Run(stand, dir_ / "a", false), kExitOk);
+  ASSERT_EQ(Run(stand, dir_ / "b", false), kExitOk);
+  EXPECT_EQ(Read(dir_ / "a/report.json"), Read(dir_ / "b/report.json"));
+  EXPECT_EQ(Read(dir_ / "a/timeseries.csv"), Read(dir_ / "b/timeseries.csv"));
+  const Json report = Json::parse(Read(dir_ / "a/report.json"));
+  // The bar: standing after 10 s, joint speeds within 1.02 x the limit.
+  EXPECT_EQ(report["steps"], 10000);
+  EXPECT_LE(report["servo"]["max_joint_speed_rad_s"].get<double>(), 1.02 * report["servo"]["limit_rad_s"].get<double>());
+  for (const char* robot : {"red", "blue"}) {
+    const Json& r = report["robots"][robot];
+    EXPECT_FALSE(r["fell"].get<bool>());
+    EXPECT_GT(r["min_torso_height_m"].get<double>(), r["start_torso_height_m"].get<double>() - 0.01);
+  }
+}
+
+TEST_F(ScenarioRunTest, OutputsFollowTheContract) {
+  const fs::path file = dir_ / "short.yaml";
+  std::ofstream(file) << "# short\nname: short\nduration_s: 0.5\n"
+                         "actions:\n  - {at_s: 0.1, robot: red, joints_deg: {RShoulderPitch: 30}}\n"
+                         "output: {fps: 20, width: 160, height: 120}\n";
+  ASSERT_EQ(Run(file, dir_ / "out", true), kExitOk);
+  const Json report = Json::parse(Read(dir_ / "out/report.json"));
+  for (const char* key : {"scenario", "status", "duration_s", "steps", "robots", "servo", "strikes", "hits", "frames"}) {
+    EXPECT_TRUE(report.contains(key)) << key;
+  }
+  for (const char* key : {"limit_rad_s", "max_joint_speed_rad_s", "max_joint", "max_backdriven_rad_s"}) {
+    EXPECT_TRUE(report["servo"].contains(key)) << key;
+  }
+  for (const char* key : {"fell", "min_torso_height_m"}) EXPECT_TRUE(report["robots"]["red"].contains(key)) << key;
+  // duration x fps frames, numbered from 1.
+  EXPECT_EQ(report["frames"]["count"], 10);
+  EXPECT_EQ(report["frames"]["dir"], "frames");
+  EXPECT_TRUE(fs::exists(dir_ / "out/frames/frame_000001.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/frames/frame_000010.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "out/frames/frame_000011.png"));
+  // One timeseries row per physics step, plus the header.
+  const std::string csv = Read(dir_ / "out/timeseries.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 501);
+  EXPECT_EQ(csv.rfind("t_s,red_torso_height_m,", 0), 0u);
+  // The commanded joint moved to 30 degrees.
+  EXPECT_EQ(report["robots"]["red"]["servo"]["max_joint"], "RShoulderPitch");
+}
+
+TEST_F(ScenarioRunTest, BlowUpIsARunFailureWithAFailedReport) {
+  const fs::path file = dir_ / "blowup.yaml";
+  // A speed bound no robot can meet: the check fires on the first step.
+  std::ofstream(file) << "# blow-up\nname: blowup\nduration_s: 0.5\nphysics: {max_link_speed_m_s: 1e-6}\n";
+  std::string err;
+  EXPECT_EQ(Run(file, dir_ / "out", false, &err), kExitRunFailure);
+  EXPECT_NE(err.find("physics blow-up at t = 0.0010 s"), std::string::npos) << err;
+  const Json report = Json::parse(Read(dir_ / "out/report.json"));
+  EXPECT_EQ(report["status"], "failed");
+  EXPECT_NE(report["error"].get<std::string>().find("link"), std::string::npos);
+  // The timeseries up to the failure is kept: it is what explains it.
+  const std::string csv = Read(dir_ / "out/timeseries.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1);  // the header: the first step failed
+}
+
+TEST_F(ScenarioRunTest, StaleOutputsOfAnEarlierRunAreRemoved) {
+  const fs::path file = dir_ / "s.yaml";
+  std::ofstream(file) << "# s\nname: s\nduration_s: 0.1\noutput: {frames: false}\n";
+  fs::create_directories(dir_ / "out/frames");
+  std::ofstream(dir_ / "out/frames/frame_000099.png") << "old";
+  ASSERT_EQ(Run(file, dir_ / "out", false), kExitOk);
+  EXPECT_FALSE(fs::exists(dir_ / "out/frames/frame_000099.png"));
+}
+
+}  // namespace
+}  // namespace naobox::scenarios
