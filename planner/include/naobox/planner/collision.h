@@ -1,0 +1,62 @@
+// Collision queries of the planner: some links of a moving robot (the
+// attacking limb) against the links of a robot held in place (the defender),
+// on exactly the shapes the physics uses (naobox::bullet::MakeLinkShape) and
+// with Bullet's collision module (no dynamics). Bullet stays behind this header.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "naobox/robots/kinematics.h"
+#include "naobox/robots/robot_model.h"
+
+namespace naobox::planner {
+
+// Two shapes "touch" when Bullet's signed distance between them is at most
+// this: 0 means surface contact or penetration, as the physics' contact does.
+inline constexpr double kTouchDistance_m = 0.0;
+
+struct LinkContact {
+  int moving_link = -1;  // link of the moving robot
+  int fixed_link = -1;   // link of the robot held in place
+  double distance_m = 0.0;  // signed; negative when penetrating
+};
+
+class CollisionScene {
+ public:
+  // `moving_links`: the links of `moving` that are checked (links without
+  // collision shapes are ignored). The fixed robot is placed once with its
+  // root at X_WF in configuration q_fixed; all its links with shapes take part.
+  CollisionScene(const robots::RobotModel& moving, std::vector<int> moving_links,
+                 const robots::RobotModel& fixed, const Eigen::Isometry3d& X_WF,
+                 const Eigen::VectorXd& q_fixed);
+  ~CollisionScene();
+  CollisionScene(const CollisionScene&) = delete;
+  CollisionScene& operator=(const CollisionScene&) = delete;
+
+  // Places the moving links at the poses of `kin` (a ForwardKinematics of the
+  // moving robot).
+  void SetMoving(const robots::Kinematics& kin);
+  void SetMoving(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q);
+
+  // Every pair within max_distance_m (>= kTouchDistance_m), closest first.
+  std::vector<LinkContact> Contacts(double max_distance_m = kTouchDistance_m) const;
+  // Whether any moving link touches fixed link `fixed_link`.
+  bool Touches(int fixed_link) const;
+  // The first fixed link (in link order) touched that is not in `except`; -1 if none.
+  int FirstTouchedExcept(const std::vector<int>& except) const;
+  // Smallest signed distance from the moving links to `fixed_link`, or
+  // max_distance_m when farther than that.
+  double Distance(int fixed_link, double max_distance_m) const;
+
+  const std::vector<int>& moving_links() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naobox::planner

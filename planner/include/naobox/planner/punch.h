@@ -1,0 +1,170 @@
+// The report's punch pipeline (section III) as one pure function: from the
+// attacker's model and start configuration, the defender's geometry and a
+// request, to a plan: a path of IK waypoints (straight line or potential
+// field), its feature waypoints, and joint goals at servo ticks. The planner
+// never steps physics; its collision checks use the physics' own shapes.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "naobox/planner/ik.h"
+#include "naobox/planner/potential_field.h"
+#include "naobox/planner/timing.h"
+#include "naobox/robots/robot_model.h"
+
+namespace naobox::planner {
+
+enum class Target {
+  kHead,   // the defender's head link (the Head limb's tip)
+  kTorso,  // the defender's root link
+};
+enum class PathPlanner {
+  kStraight,        // eqs. 4-10: straight Cartesian steps towards the target centroid
+  kPotentialField,  // eqs. 11-13: the same depth step, lateral steps from the field
+};
+enum class Timing {
+  kNone,    // one raw waypoint per servo tick (the report's unaccelerated punches)
+  kBezier,  // feature waypoints joined by Bezier time-scaling curves
+};
+
+struct PunchRequest {
+  robots::LimbId limb = robots::LimbId::kRArm;
+  Target target = Target::kHead;
+  PathPlanner planner = PathPlanner::kStraight;
+  Timing timing = Timing::kNone;
+
+  // Path (the report's values).
+  double step_m = 0.0005;    // Cartesian step per iteration (the report's jacobianStepSize)
+  int max_iterations = 5000; // the report's iteration cap
+  IkOptions ik;
+  PotentialFieldDef potential_field;
+  // A contact of the limb with a defender link other than the target ends the
+  // path there with status kBlocked: the physics will stop the fist at that
+  // link. false: the path goes on through it, as the report's planner (which
+  // only looked for the target) did; the first such contact is still reported.
+  bool stop_at_obstacle = true;
+
+  // Feature waypoints: joint-space moves are checked at this resolution (no
+  // dof changes more than this between checked configurations; 0.005 rad
+  // moves a point 0.22 m from the shoulder by at most 1.1 mm per joint).
+  double feature_check_resolution_rad = 0.005;
+
+  // Bezier timing: curve of every segment but the last, and of the last one
+  // (the one that strikes). The report's literal reading is B then A; B on
+  // the last segment as well keeps the fist fastest at impact (docs/planner.md
+  // compares both in physics).
+  CurveType curve = CurveType::kB;
+  CurveType last_curve = CurveType::kB;
+  double bezier_duration_scale = 1.0;  // see TimingDef
+
+  // Hit through the target (Bezier timing): the striking segment ends this
+  // far past the first-contact waypoint, continued by IK steps along the
+  // attack direction, so that the servos still drive the fist when it
+  // arrives instead of settling onto the contact point (m; 0 stops at first
+  // contact). Raw timing is the report's execution and ends at first contact.
+  double follow_through_m = 0.01;
+
+  // Servo (the report's 10 degrees per 20 ms).
+  double tick_s = 0.02;
+  double max_step_deg = 10.0;
+};
+
+// The defender, held in place while the punch is planned.
+struct OpponentGeometry {
+  const robots::RobotModel* model = nullptr;  // not owned
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // its root link in world
+  Eigen::VectorXd q;                                       // its configuration
+};
+
+enum class PlanStatus {
+  kReachedTarget,   // the limb touches the target link at the last raw waypoint
+  kBlocked,         // stopped at first contact with another link (stop_at_obstacle)
+  kIterationCap,    // max_iterations ran out before any contact
+  kIkStuck,         // the striking point stopped moving (joint limits, singularity)
+  kUnreachable,     // the target lies beyond the limb's reach: nothing was planned
+  kInvalidRequest,  // a request the planner cannot take (bad sizes, no such limb)
+};
+std::string_view PlanStatusName(PlanStatus status);
+
+struct PunchPlan {
+  PlanStatus status = PlanStatus::kInvalidRequest;
+  std::string message;  // what happened, for people; empty when the target was reached
+  // Signed distance from the attacking limb to the target link at the last
+  // raw waypoint (<= 0 on contact), m.
+  double residual_m = 0.0;
+  int iterations = 0;  // planner iterations (IK steps) taken
+
+  // Every configuration of the path (full q, every dof): the start first, one
+  // per IK step, the last one at first contact (or where the planner stopped).
+  std::vector<Eigen::VectorXd> raw_waypoints;
+  // The feature waypoints (full q), start and last raw waypoint included, and
+  // their indices into raw_waypoints. Filled for every timing.
+  std::vector<Eigen::VectorXd> feature_waypoints;
+  std::vector<int> feature_indices;
+  // The follow-through configurations after the last raw waypoint (full q).
+  std::vector<Eigen::VectorXd> follow_through;
+
+  // Links (defender) and links (attacker) the plan is about.
+  int target_link = -1;
+  std::vector<int> attacking_links;  // elbow to tip: contact with the target
+  std::vector<int> limb_links;       // the whole limb: contact with obstacles
+  // First contact with a non-target defender link: the link and the raw
+  // waypoint index (-1 when none).
+  int blocking_link = -1;
+  int blocked_at_waypoint = -1;
+
+  // The trajectory: joint goals of `dofs` (the limb's) at t0 + k * tick_s,
+  // samples[0] being the start. Empty unless the status is kReachedTarget or kBlocked.
+  std::vector<int> dofs;
+  std::vector<Eigen::VectorXd> samples;
+  double tick_s = 0.02;
+
+  Eigen::Vector3d attack_direction_W = Eigen::Vector3d::UnitX();  // unit, fist to target at the start
+  Eigen::Vector3d target_point_W = Eigen::Vector3d::Zero();       // the target centroid
+  Eigen::Vector3d contact_point_W = Eigen::Vector3d::Zero();      // striking point at the last raw waypoint
+
+  bool ok() const { return status == PlanStatus::kReachedTarget || status == PlanStatus::kBlocked; }
+  double duration_s() const {
+    return samples.empty() ? 0.0 : static_cast<double>(samples.size() - 1) * tick_s;
+  }
+};
+
+// Plans a punch of `request.limb` of `attacker` (root at X_WB, start
+// configuration q_start) at the opponent. Expected failures are a status
+// with a message, never an exception.
+PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d& X_WB,
+                    const Eigen::VectorXd& q_start, const OpponentGeometry& opponent,
+                    const PunchRequest& request);
+
+// The target link and its centroid: the centre of its collision shapes
+// (their mean), world.
+int TargetLink(const robots::RobotModel& model, Target target);
+Eigen::Vector3d TargetCentroid(const robots::RobotModel& model, const robots::Kinematics& kin,
+                               int link);
+
+// The links of `limb` that strike (the report's "from the elbow to the tip"
+// for arms, "the shin and foot" for legs): the links moved by its fourth dof
+// (ElbowRoll, KneePitch). For the head: the head.
+std::vector<int> AttackingLinks(const robots::RobotModel& model, robots::LimbId limb);
+// The defender's forearm segments (elbow to fist frame) of both arms, world.
+std::vector<Segment> ForearmSegments(const robots::RobotModel& model, const robots::Kinematics& kin);
+
+// Names for the scenario format. Parse* return false for an unknown name.
+std::string_view TargetName(Target target);
+std::string_view PathPlannerName(PathPlanner planner);
+std::string_view TimingName(Timing timing);
+bool ParseTarget(std::string_view name, Target* target);          // "head", "torso"
+bool ParsePlanner(std::string_view name, PathPlanner* planner);   // "straight", "potential_field"
+bool ParseTiming(std::string_view name, Timing* timing);          // "none", "bezier"
+bool ParseCurveType(std::string_view name, CurveType* type);      // "A", "B"
+const std::vector<std::string>& TargetNames();
+const std::vector<std::string>& PlannerNames();
+const std::vector<std::string>& TimingNames();
+const std::vector<std::string>& CurveTypeNames();
+
+}  // namespace naobox::planner

@@ -1,0 +1,162 @@
+// Whole-body kinematics with a planted foot, and the stepping motion of the
+// report's step-and-strike (section III-H): centre-of-mass keyframes (shift
+// over the stance foot, step the other foot forward, transfer the weight onto
+// it), solved by leg IK that keeps both soles flat and the stance foot fixed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "naobox/robots/kinematics.h"
+#include "naobox/robots/robot_model.h"
+
+namespace naobox::planner {
+
+enum class Side { kLeft, kRight };
+
+// The sole frame of a side's leg (l_sole, r_sole).
+robots::LimbId LegOf(Side side);
+Side Other(Side side);
+
+// Torso (root) pose implied by configuration q when the sole of `stance` is
+// at X_WS: the floating base follows from the planted foot.
+Eigen::Isometry3d TorsoFromStance(const robots::RobotModel& model, const Eigen::VectorXd& q,
+                                  Side stance, const Eigen::Isometry3d& X_WS);
+
+// The support rectangle of one sole, in that sole's frame (the foot's
+// collision box footprint): x from back to front, y from right to left.
+struct SoleFootprint {
+  double back_m = -0.05, front_m = 0.11;
+  double right_m = -0.044, left_m = 0.044;
+};
+SoleFootprint FootprintOf(const robots::RobotModel& model, Side side);
+
+// Signed distance (m) from p (on the floor, world) to the edge of the convex
+// support polygon of the given soles: positive inside.
+double SupportMargin(const robots::RobotModel& model, const std::vector<Side>& soles,
+                     const std::vector<Eigen::Isometry3d>& X_WS, const Eigen::Vector2d& p_W);
+
+// Goals for the leg IK. Arms and head keep their angles.
+struct WholeBodyGoal {
+  Side stance = Side::kLeft;
+  Eigen::Isometry3d X_WStance = Eigen::Isometry3d::Identity();  // planted sole
+  Eigen::Isometry3d X_WSwing = Eigen::Isometry3d::Identity();   // where the other sole goes
+  Eigen::Vector2d com_xy_W = Eigen::Vector2d::Zero();           // CoM on the floor
+  Eigen::Matrix3d R_WTorso = Eigen::Matrix3d::Identity();       // torso attitude
+  // Weight of the swing sole's orientation: 1 holds it like the other tasks;
+  // below 1 it only pulls (a foot in the air may tilt where the leg's limits
+  // ask), and it no longer counts in the residual.
+  double swing_orientation_weight = 1.0;
+};
+
+struct WholeBodyIkOptions {
+  int max_iterations = 60;
+  double tolerance = 1e-7;   // m and rad, on every task row
+  double damping = 1e-3;     // damped least squares lambda
+};
+
+struct WholeBodyIkResult {
+  bool converged = false;
+  Eigen::VectorXd q;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  double residual = 0.0;     // largest task error left (m or rad)
+  int iterations = 0;
+  std::string worst_task;    // "swing sole position", "centre of mass", ...
+  std::vector<std::string> joints_at_limits;  // leg joints on a limit at the end
+
+  // "residual 0.0023 in centre of mass; at limits: RHipRoll".
+  std::string Describe() const;
+};
+
+// Leg IK over both legs (11 independent dofs: HipYawPitch is one motor):
+// swing sole pose (6), CoM over the floor (2), torso roll and pitch (2; yaw
+// follows), with the stance sole fixed. Jacobians are the foundation's, re-rooted at the stance
+// sole. Joint limits are respected by clamping.
+WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBodyGoal& goal,
+                                 const Eigen::VectorXd& q_init,
+                                 const WholeBodyIkOptions& options = {});
+
+struct StepDef {
+  Side stepping = Side::kLeft;  // the foot that steps forward
+  double step_m = 0.04;         // how far it moves forward (x of the torso frame)
+  double lift_m = 0.012;        // sole clearance during the swing
+  double shift_s = 0.6;         // CoM from between the feet to over the stance foot
+  double swing_s = 0.5;         // the stepping foot in the air
+  double transfer_s = 0.35;     // CoM from the stance foot onto the stepped foot
+  // Where the transfer ends, as a fraction of the way from the stance foot's
+  // centre to the stepped foot's centre.
+  double transfer_fraction = 0.75;
+  // The CoM stays at least this far inside the support polygon.
+  double com_margin_m = 0.01;
+  double settle_s = 0.3;        // hold at the end
+  double tick_s = 0.02;
+  double max_step_deg = 10.0;   // the servo limit per tick
+};
+
+enum class StepStatus { kOk, kIkFailed, kOutsideSupport, kTooFast };
+
+struct StepPlan {
+  StepStatus status = StepStatus::kOk;
+  std::string message;
+  std::vector<Eigen::VectorXd> samples;        // full q at each tick (legs change)
+  std::vector<Eigen::Isometry3d> X_WB;         // predicted torso pose at each tick
+  std::vector<Eigen::Vector3d> com_W;          // predicted CoM at each tick
+  double transfer_start_s = 0.0, transfer_end_s = 0.0;  // relative to the plan's start
+  double min_support_margin_m = 0.0;           // over the whole plan
+  Eigen::Isometry3d X_WStepped = Eigen::Isometry3d::Identity();  // where the foot lands
+};
+
+// Plans the step from the robot's current state (torso X_WB, configuration
+// q0, both soles on the floor).
+StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
+                  const Eigen::VectorXd& q0, const StepDef& def);
+
+std::string StepStatusName(StepStatus status);
+
+// The report's other attacking limb: weight on the stance leg, the other leg
+// (shin and foot) kicks the opponent's torso with the sole, then comes back.
+struct KickDef {
+  Side kicking = Side::kRight;
+  double shift_s = 0.8;      // CoM over the stance foot
+  double chamber_s = 0.5;    // knee up: the sole lifted chamber_height_m, still flat
+  double chamber_height_m = 0.09;
+  // The kick: from the chamber to the extended leg, joint space, timed by the
+  // curve (B: fastest at the end) and held to the servo limit.
+  bool fast_end = true;      // curve B; false: curve A (slowing at the end)
+  double hold_s = 0.1;       // extended
+  double retract_s = 0.5;    // back to the chamber
+  double lower_s = 0.5;      // sole back on the floor where it was
+  double unshift_s = 0.8;    // CoM back between the feet
+  // Where the sole goes: `reach_m` beyond the target's near face along the
+  // attack direction (hit through it), at `height_m` above the floor, pitched
+  // up by sole_pitch_rad (pi/2: the sole faces the target).
+  double reach_m = 0.03;
+  double height_m = 0.2;
+  double sole_pitch_rad = 1.2;
+  // The torso leans back this much during the kick (rad), for reach and balance.
+  double lean_back_rad = 0.12;
+  double com_margin_m = 0.005;  // CoM inside the stance sole by at least this
+  double tick_s = 0.02;
+  double max_step_deg = 10.0;
+};
+
+struct KickPlan {
+  StepStatus status = StepStatus::kOk;
+  std::string message;
+  std::vector<Eigen::VectorXd> samples;  // full q at each tick
+  std::vector<Eigen::Isometry3d> X_WB;   // predicted torso pose at each tick
+  double extend_start_s = 0.0, extend_end_s = 0.0;  // relative to the plan's start
+  double min_support_margin_m = 0.0;
+  Eigen::Vector3d attack_direction_W = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d sole_goal_W = Eigen::Vector3d::Zero();
+};
+
+// Plans a kick at a target whose near face is at `face_W` (e.g. the front of
+// the opponent's torso box, world), from torso pose X_WB and configuration q0.
+KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
+                  const Eigen::VectorXd& q0, const Eigen::Vector3d& face_W, const KickDef& def);
+
+}  // namespace naobox::planner

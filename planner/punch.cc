@@ -1,0 +1,323 @@
+#include "naobox/planner/punch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "naobox/planner/collision.h"
+#include "naobox/planner/feature_waypoints.h"
+#include "naobox/robots/kinematics.h"
+
+namespace naobox::planner {
+namespace {
+
+// Index of the limb dof whose child link starts the striking part: ElbowRoll
+// (arms: the forearm follows) and KneePitch (legs: the shin follows).
+constexpr size_t kStrikingDofIndex = 3;
+
+// Residual distances are looked for this far; beyond it the residual reads
+// as this value (the limb is nowhere near the target).
+constexpr double kResidualHorizon_m = 1.0;
+
+// Radius of a sphere about the shape's centre that holds the shape.
+double BoundingRadius(const robots::Shape& s) {
+  switch (s.type) {
+    case robots::ShapeType::kBox: return 0.5 * s.box_size_m.norm();
+    case robots::ShapeType::kSphere: return s.radius_m;
+    case robots::ShapeType::kCylinder: return std::hypot(s.radius_m, 0.5 * s.length_m);
+  }
+  return 0.0;
+}
+
+bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+std::vector<int> WithShapes(const robots::RobotModel& model, const std::vector<int>& links) {
+  std::vector<int> out;
+  for (int l : links) {
+    if (!model.link(l).collisions.empty()) out.push_back(l);
+  }
+  return out;
+}
+
+Eigen::VectorXd Select(const Eigen::VectorXd& q, const std::vector<int>& dofs) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(dofs.size()));
+  for (size_t i = 0; i < dofs.size(); ++i) out[static_cast<Eigen::Index>(i)] = q[dofs[i]];
+  return out;
+}
+
+std::string Fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// The contacts of one configuration, in the plan's terms.
+struct ContactState {
+  bool target = false;   // an attacking link touches the target link
+  int obstacle = -1;     // a limb link touches this non-target link (-1: none)
+  double residual_m = kResidualHorizon_m;  // attacking links to the target
+};
+
+ContactState Classify(const CollisionScene& scene, const std::vector<int>& attacking, int target,
+                      double residual_horizon_m) {
+  ContactState out;
+  for (const LinkContact& c : scene.Contacts(residual_horizon_m)) {
+    const bool touching = c.distance_m <= kTouchDistance_m;
+    if (c.fixed_link == target) {
+      if (!Contains(attacking, c.moving_link)) continue;
+      out.residual_m = std::min(out.residual_m, c.distance_m);
+      out.target = out.target || touching;
+    } else if (touching && (out.obstacle < 0 || c.fixed_link < out.obstacle)) {
+      out.obstacle = c.fixed_link;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int TargetLink(const robots::RobotModel& model, Target target) {
+  return target == Target::kHead ? model.limb(robots::LimbId::kHead).tip_link : 0;
+}
+
+Eigen::Vector3d TargetCentroid(const robots::RobotModel& model, const robots::Kinematics& kin,
+                               int link) {
+  const robots::Link& l = model.link(link);
+  const Eigen::Isometry3d& X_WL = kin.X_WL[static_cast<size_t>(link)];
+  if (l.collisions.empty()) return X_WL * l.p_LCom;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const robots::Shape& s : l.collisions) sum += X_WL * s.X_LS.translation();
+  return sum / static_cast<double>(l.collisions.size());
+}
+
+std::vector<int> AttackingLinks(const robots::RobotModel& model, robots::LimbId limb) {
+  const robots::Limb& l = model.limb(limb);
+  if (l.dofs.size() <= kStrikingDofIndex) return {l.tip_link};
+  const int first = model.dof_joint(l.dofs[kStrikingDofIndex]).child_link;
+  // Links are depth-first: the striking part is `first` and the limb links after it.
+  std::vector<int> out;
+  for (int link : l.links) {
+    if (link >= first) out.push_back(link);
+  }
+  return out;
+}
+
+std::vector<Segment> ForearmSegments(const robots::RobotModel& model,
+                                     const robots::Kinematics& kin) {
+  std::vector<Segment> out;
+  for (robots::LimbId id : {robots::LimbId::kLArm, robots::LimbId::kRArm}) {
+    const robots::Limb& l = model.limb(id);
+    if (l.dofs.size() <= kStrikingDofIndex) continue;
+    const int forearm = model.dof_joint(l.dofs[kStrikingDofIndex]).child_link;
+    out.push_back({kin.X_WL[static_cast<size_t>(forearm)].translation(),
+                   kin.X_WL[static_cast<size_t>(l.tip_link)].translation()});
+  }
+  return out;
+}
+
+PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d& X_WB,
+                    const Eigen::VectorXd& q_start, const OpponentGeometry& opponent,
+                    const PunchRequest& request) {
+  PunchPlan plan;
+  plan.tick_s = request.tick_s;
+  auto invalid = [&plan](const std::string& why) {
+    plan.status = PlanStatus::kInvalidRequest;
+    plan.message = why;
+    return plan;
+  };
+  // Broken callers get a status too: the scenario layer turns it into a message.
+  if (q_start.size() != attacker.num_dofs()) {
+    return invalid("start configuration has " + std::to_string(q_start.size()) + " values, the model " +
+                   std::to_string(attacker.num_dofs()) + " dofs");
+  }
+  if (opponent.model == nullptr) return invalid("no opponent model");
+  if (opponent.q.size() != opponent.model->num_dofs()) {
+    return invalid("opponent configuration has " + std::to_string(opponent.q.size()) +
+                   " values, its model " + std::to_string(opponent.model->num_dofs()) + " dofs");
+  }
+  if (!(request.step_m > 0.0) || request.max_iterations <= 0 || !(request.tick_s > 0.0) ||
+      !(request.max_step_deg > 0.0) || !(request.feature_check_resolution_rad > 0.0) ||
+      request.follow_through_m < 0.0 || !(request.bezier_duration_scale > 0.0)) {
+    return invalid("step_m, max_iterations, tick_s, max_step_deg, feature_check_resolution_rad and "
+                   "bezier_duration_scale must be positive, follow_through_m not negative");
+  }
+  const robots::Limb& limb = attacker.limb(request.limb);
+  if (limb.dofs.empty() || limb.tip_link < 0) {
+    return invalid("limb " + std::string(limb.name) + " has no dofs or no striking frame");
+  }
+  const robots::RobotModel& defender = *opponent.model;
+  plan.dofs = limb.dofs;
+  plan.attacking_links = WithShapes(attacker, AttackingLinks(attacker, request.limb));
+  plan.limb_links = WithShapes(attacker, limb.links);
+  plan.target_link = TargetLink(defender, request.target);
+
+  robots::Kinematics defender_kin;
+  robots::ForwardKinematics(defender, opponent.X_WB, opponent.q, &defender_kin);
+  plan.target_point_W = TargetCentroid(defender, defender_kin, plan.target_link);
+  const std::vector<Segment> forearms = ForearmSegments(defender, defender_kin);
+
+  robots::Kinematics kin;
+  Eigen::VectorXd q = q_start;
+  robots::ForwardKinematics(attacker, X_WB, q, &kin);
+  Eigen::Vector3d p = StrikingPoint(attacker, kin, request.limb);
+  plan.attack_direction_W = (plan.target_point_W - p).normalized();
+  plan.contact_point_W = p;
+
+  // Certainly out of reach: the limb's reach plus the striking part's size
+  // around the tip frame cannot bridge the gap to the target's bounding sphere.
+  {
+    const Eigen::Vector3d p_root = kin.p_WJ[static_cast<size_t>(limb.dofs.front())];
+    double tip_extent = 0.0;
+    const int last = attacker.dof_joint(limb.dofs.back()).child_link;
+    for (int link : limb.links) {
+      if (link < last) continue;
+      for (const robots::Shape& s : attacker.link(link).collisions) {
+        const Eigen::Vector3d c = kin.X_WL[static_cast<size_t>(link)] * s.X_LS.translation();
+        tip_extent = std::max(tip_extent, (c - p).norm() + BoundingRadius(s));
+      }
+    }
+    double target_radius = 0.0;
+    for (const robots::Shape& s : defender.link(plan.target_link).collisions) {
+      const Eigen::Vector3d c = defender_kin.X_WL[static_cast<size_t>(plan.target_link)] * s.X_LS.translation();
+      target_radius = std::max(target_radius, (c - plan.target_point_W).norm() + BoundingRadius(s));
+    }
+    const double gap = (plan.target_point_W - p_root).norm() - target_radius;
+    const double reach = LimbReach(attacker, request.limb) + tip_extent;
+    if (gap > reach) {
+      plan.status = PlanStatus::kUnreachable;
+      plan.message = "target " + defender.link(plan.target_link).name + " is " + Fmt(gap) +
+                     " m from the limb's first joint, beyond its reach of " + Fmt(reach) + " m";
+      plan.residual_m = gap - reach;
+      plan.raw_waypoints.push_back(q);
+      return plan;
+    }
+  }
+
+  std::vector<int> scene_links = plan.limb_links;
+  CollisionScene scene(attacker, scene_links, defender, opponent.X_WB, opponent.q);
+  scene.SetMoving(kin);
+  plan.raw_waypoints.push_back(q);
+  ContactState contact = Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m);
+  const SlicePlane axes = SlicePlane::Through(p, plan.attack_direction_W);
+  int stalled = 0;
+  bool done = false;
+  for (int it = 0; !done; ++it) {
+    if (contact.obstacle >= 0 && plan.blocking_link < 0) {
+      plan.blocking_link = contact.obstacle;
+      plan.blocked_at_waypoint = static_cast<int>(plan.raw_waypoints.size()) - 1;
+    }
+    if (contact.target) {
+      plan.status = PlanStatus::kReachedTarget;
+      break;
+    }
+    if (contact.obstacle >= 0 && request.stop_at_obstacle) {
+      plan.status = PlanStatus::kBlocked;
+      plan.message = "blocked by " + defender.link(contact.obstacle).name;
+      break;
+    }
+    if (it >= request.max_iterations) {
+      plan.status = PlanStatus::kIterationCap;
+      plan.message = "no contact after " + std::to_string(it) + " iterations";
+      break;
+    }
+    const Eigen::Vector3d diff = plan.target_point_W - p;
+    const double distance = diff.norm();
+    Eigen::Vector3d dp_W;
+    if (request.planner == PathPlanner::kStraight) {
+      dp_W = diff / distance * request.step_m;  // eqs. 4-10
+    } else {
+      const Eigen::Vector3d& a = plan.attack_direction_W;
+      SlicePlane slice = axes;
+      slice.origin_W = p;
+      const std::vector<Eigen::Vector2d> obstacles =
+          ObstaclePoints(slice, forearms, request.potential_field.window_behind_m,
+                         request.potential_field.window_ahead_m);
+      const FieldForce f = PotentialFieldForce(request.potential_field, Eigen::Vector2d::Zero(),
+                                               slice.Project(plan.target_point_W), obstacles,
+                                               request.step_m);
+      // The depth step of eq. 9 plus the lateral step of eqs. 12-13.
+      dp_W = (a * (a.dot(diff) / distance) + slice.e1_W * f.direction.x() +
+              slice.e2_W * f.direction.y()) * request.step_m;
+    }
+    q = IkStep(attacker, kin, request.limb, q, dp_W, request.ik).q;
+    robots::ForwardKinematics(attacker, X_WB, q, &kin);
+    const Eigen::Vector3d p_next = StrikingPoint(attacker, kin, request.limb);
+    stalled = (p_next - p).norm() < kStuckFraction * request.step_m ? stalled + 1 : 0;
+    p = p_next;
+    plan.raw_waypoints.push_back(q);
+    plan.iterations = it + 1;
+    scene.SetMoving(kin);
+    contact = Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m);
+    if (stalled >= kStuckIterations && !contact.target && contact.obstacle < 0) {
+      plan.status = PlanStatus::kIkStuck;
+      plan.message = "the striking point stopped moving after " + std::to_string(plan.iterations) +
+                     " iterations (joint limits or a singularity), " + Fmt(contact.residual_m) +
+                     " m from the target";
+      done = true;
+    }
+  }
+  plan.residual_m = contact.residual_m;
+  plan.contact_point_W = p;
+  if (!plan.ok()) return plan;
+
+  // Feature waypoints: the target, and for a blocked plan the link it ends
+  // on, are where the strike is meant to land.
+  std::vector<int> allowed{plan.target_link};
+  if (plan.status == PlanStatus::kBlocked) allowed.push_back(plan.blocking_link);
+  const JointMoveChecker checker(attacker, X_WB, &scene, allowed, request.feature_check_resolution_rad);
+  plan.feature_indices = ExtractFeatureWaypoints(plan.raw_waypoints, checker);
+  for (int i : plan.feature_indices) plan.feature_waypoints.push_back(plan.raw_waypoints[static_cast<size_t>(i)]);
+
+  // Hit through the target (Bezier timing only): the striking segment is
+  // extended in joint space past the contact waypoint by the joint change
+  // that moves the fist follow_through_m at the segment's mean rate, which
+  // carries the fist on along its direction of motion at contact. (IK steps
+  // along the attack direction were tried: at full reach they turn sideways
+  // and the fist missed the head.)
+  if (request.timing == Timing::kBezier && request.follow_through_m > 0.0 &&
+      plan.feature_waypoints.size() >= 2) {
+    const Eigen::VectorXd& last = plan.feature_waypoints.back();
+    const Eigen::VectorXd& before = plan.feature_waypoints[plan.feature_waypoints.size() - 2];
+    robots::Kinematics kin_before;
+    robots::ForwardKinematics(attacker, X_WB, before, &kin_before);
+    const double fist_move = (p - StrikingPoint(attacker, kin_before, request.limb)).norm();
+    if (fist_move > 0.0) {
+      Eigen::VectorXd q_ft = last + (last - before) * (request.follow_through_m / fist_move);
+      q_ft = robots::ClampToLimits(attacker, q_ft);
+      robots::ApplyMimic(attacker, &q_ft);
+      plan.follow_through.push_back(q_ft);
+    }
+  }
+
+  TimingDef timing;
+  timing.tick_s = request.tick_s;
+  timing.max_step_rad = request.max_step_deg * std::numbers::pi / 180.0;
+  timing.bezier_duration_scale = request.bezier_duration_scale;
+  std::vector<Eigen::VectorXd> limb_path;
+  if (request.timing == Timing::kNone) {
+    for (const auto& w : plan.raw_waypoints) limb_path.push_back(Select(w, limb.dofs));
+    plan.samples = WaypointSamples(limb_path, timing);
+  } else {
+    std::vector<Eigen::VectorXd> waypoints = plan.feature_waypoints;
+    std::vector<CurveType> curves(waypoints.size() > 1 ? waypoints.size() - 1 : 0, request.curve);
+    if (!curves.empty()) curves.back() = request.last_curve;
+    if (!plan.follow_through.empty() && waypoints.size() >= 2) {
+      // Extend the striking segment to the follow-through end when that move
+      // is free; else strike to the contact and follow through on a segment
+      // of its own.
+      const Eigen::VectorXd& before = waypoints[waypoints.size() - 2];
+      if (checker(before, plan.follow_through.back())) {
+        waypoints.back() = plan.follow_through.back();
+      } else {
+        waypoints.push_back(plan.follow_through.back());
+        curves.push_back(request.last_curve);
+      }
+    }
+    for (auto& w : waypoints) w = Select(w, limb.dofs);
+    plan.samples = BezierSamples(waypoints, curves, timing);
+  }
+  return plan;
+}
+
+}  // namespace naobox::planner

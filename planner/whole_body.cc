@@ -1,0 +1,524 @@
+#include "naobox/planner/whole_body.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+#include "naobox/planner/timing.h"
+
+namespace naobox::planner {
+namespace {
+
+size_t At(int i) { return static_cast<size_t>(i); }
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+// Rotation vector taking R to R_goal (world frame).
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_goal, const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R_goal * R.transpose());
+  return aa.axis() * aa.angle();
+}
+
+// Smooth 0 -> 1 with zero end speeds (cosine), for quasi-static CoM moves.
+double Smooth(double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(s, 0.0, 1.0)); }
+
+// The legs' independent unknowns: each leg dof, with a mimic joint folded
+// into its master.
+struct LegUnknowns {
+  std::vector<int> dofs;              // one per unknown (the master for a mimic pair)
+  std::vector<std::vector<int>> moves;  // dofs each unknown moves
+};
+
+LegUnknowns LegDofs(const robots::RobotModel& model) {
+  LegUnknowns u;
+  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+    for (int d : model.limb(leg).dofs) {
+      const robots::Joint& j = model.dof_joint(d);
+      if (j.mimic_dof >= 0) {
+        const auto it = std::find(u.dofs.begin(), u.dofs.end(), j.mimic_dof);
+        if (it != u.dofs.end()) {
+          u.moves[static_cast<size_t>(it - u.dofs.begin())].push_back(d);
+          continue;
+        }
+      }
+      u.dofs.push_back(d);
+      u.moves.push_back({d});
+    }
+  }
+  return u;
+}
+
+}  // namespace
+
+robots::LimbId LegOf(Side side) { return side == Side::kLeft ? robots::LimbId::kLLeg : robots::LimbId::kRLeg; }
+Side Other(Side side) { return side == Side::kLeft ? Side::kRight : Side::kLeft; }
+
+Eigen::Isometry3d TorsoFromStance(const robots::RobotModel& model, const Eigen::VectorXd& q,
+                                  Side stance, const Eigen::Isometry3d& X_WS) {
+  const robots::Kinematics kin = robots::ForwardKinematics(model, q);
+  const Eigen::Isometry3d& X_BS = kin.X_WL[At(model.limb(LegOf(stance)).tip_link)];
+  return X_WS * X_BS.inverse();
+}
+
+SoleFootprint FootprintOf(const robots::RobotModel& model, Side side) {
+  // The lowest collision box of the leg's sole-carrying link, in the sole frame.
+  const int sole = model.limb(LegOf(side)).tip_link;
+  const robots::Link& sole_link = model.link(sole);
+  const robots::Joint& fixed = model.joint(sole_link.parent_joint);
+  const robots::Link& foot = model.link(fixed.parent_link);
+  SoleFootprint f;
+  for (const robots::Shape& s : foot.collisions) {
+    if (s.type != robots::ShapeType::kBox) continue;
+    const Eigen::Isometry3d X_SS = fixed.X_PJ.inverse() * s.X_LS;  // shape in the sole frame
+    const Eigen::Vector3d c = X_SS.translation();
+    const Eigen::Vector3d h = (X_SS.linear().cwiseAbs() * s.box_size_m) / 2.0;
+    f.back_m = c.x() - h.x();
+    f.front_m = c.x() + h.x();
+    f.right_m = c.y() - h.y();
+    f.left_m = c.y() + h.y();
+  }
+  return f;
+}
+
+double SupportMargin(const robots::RobotModel& model, const std::vector<Side>& soles,
+                     const std::vector<Eigen::Isometry3d>& X_WS, const Eigen::Vector2d& p_W) {
+  // Corners of every sole rectangle on the floor, then their convex hull.
+  std::vector<Eigen::Vector2d> pts;
+  for (size_t i = 0; i < soles.size(); ++i) {
+    const SoleFootprint f = FootprintOf(model, soles[i]);
+    for (double x : {f.back_m, f.front_m}) {
+      for (double y : {f.right_m, f.left_m}) pts.push_back((X_WS[i] * Eigen::Vector3d(x, y, 0)).head<2>());
+    }
+  }
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull;  // Andrew's monotone chain, counter-clockwise
+  for (int pass = 0; pass < 2; ++pass) {
+    const size_t base = hull.size();
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const Eigen::Vector2d& p = pass == 0 ? pts[k] : pts[pts.size() - 1 - k];
+      while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();
+  }
+  double margin = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2d a = hull[k], b = hull[(k + 1) % hull.size()];
+    const Eigen::Vector2d edge = (b - a).normalized();
+    const Eigen::Vector2d inward(-edge.y(), edge.x());
+    margin = std::min(margin, (p_W - a).dot(inward));
+  }
+  return margin;
+}
+
+WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBodyGoal& goal,
+                                 const Eigen::VectorXd& q_init, const WholeBodyIkOptions& options) {
+  const LegUnknowns unknowns = LegDofs(model);
+  const int n = static_cast<int>(unknowns.dofs.size());
+  const int stance_link = model.limb(LegOf(goal.stance)).tip_link;
+  const int swing_link = model.limb(LegOf(Other(goal.stance))).tip_link;
+  WholeBodyIkResult result;
+  result.q = q_init;
+  robots::ApplyMimic(model, &result.q);
+  robots::Kinematics kin;
+  // Swing sole 6, CoM xy 2, torso roll and pitch 2. Torso yaw is left free:
+  // with one HipYawPitch motor for both hips, a start whose feet are not
+  // exactly mirror-yawed cannot hold both the swing sole's and the torso's yaw.
+  constexpr int kRows = 10;
+  for (int it = 0; it <= options.max_iterations; ++it) {
+    result.X_WB = TorsoFromStance(model, result.q, goal.stance, goal.X_WStance);
+    robots::ForwardKinematics(model, result.X_WB, result.q, &kin);
+    const Eigen::Isometry3d& X_WSw = kin.X_WL[At(swing_link)];
+    const Eigen::Vector3d com = robots::CenterOfMass(model, kin);
+    Eigen::Matrix<double, kRows, 1> e;
+    e.segment<3>(0) = RotationError(goal.X_WSwing.linear(), X_WSw.linear());
+    e.segment<3>(3) = goal.X_WSwing.translation() - X_WSw.translation();
+    e.segment<2>(6) = goal.com_xy_W - com.head<2>();
+    e.segment<2>(8) = RotationError(goal.R_WTorso, result.X_WB.linear()).head<2>();
+    const bool soft_orientation = goal.swing_orientation_weight < 1.0;
+    if (soft_orientation) e.segment<3>(0) *= goal.swing_orientation_weight;
+    Eigen::Index worst = 0;
+    result.residual = e.tail<kRows - 3>().cwiseAbs().maxCoeff(&worst);
+    worst += 3;
+    if (!soft_orientation && e.head<3>().cwiseAbs().maxCoeff() > result.residual) {
+      result.residual = e.head<3>().cwiseAbs().maxCoeff(&worst);
+    }
+    result.worst_task = worst < 3 ? "swing sole orientation" : worst < 6 ? "swing sole position"
+                        : worst < 8 ? "centre of mass" : "torso attitude";
+    result.iterations = it;
+    if (result.residual < options.tolerance) {
+      result.converged = true;
+      break;
+    }
+    if (it == options.max_iterations) break;
+
+    // Base-fixed Jacobians, re-rooted at the planted sole (its twist is zero):
+    // w_B = -Jw_S qdot, and a point p moves with Jv_p - Jv_S + [p - p_S]x Jw_S.
+    const auto J_S = robots::FrameJacobian(model, kin, stance_link, Eigen::Vector3d::Zero());
+    const auto J_W = robots::FrameJacobian(model, kin, swing_link, Eigen::Vector3d::Zero());
+    const Eigen::Matrix3Xd J_C = robots::CenterOfMassJacobian(model, kin);
+    const Eigen::Vector3d p_S = kin.X_WL[At(stance_link)].translation();
+    Eigen::MatrixXd J_full(kRows, model.num_dofs());
+    J_full.block(0, 0, 3, model.num_dofs()) =
+        goal.swing_orientation_weight * (J_W.topRows<3>() - J_S.topRows<3>());
+    J_full.block(3, 0, 3, model.num_dofs()) =
+        J_W.bottomRows<3>() - J_S.bottomRows<3>() + Skew(X_WSw.translation() - p_S) * J_S.topRows<3>();
+    const Eigen::Matrix3Xd J_com = J_C - J_S.bottomRows<3>() + Skew(com - p_S) * J_S.topRows<3>();
+    J_full.block(6, 0, 2, model.num_dofs()) = J_com.topRows<2>();
+    J_full.block(8, 0, 2, model.num_dofs()) = -J_S.topRows<2>();
+    Eigen::MatrixXd J(kRows, n);
+    for (int u = 0; u < n; ++u) {
+      J.col(u).setZero();
+      for (int d : unknowns.moves[At(u)]) J.col(u) += J_full.col(d);
+    }
+    const Eigen::MatrixXd A = J * J.transpose() + options.damping * options.damping *
+                                                      Eigen::MatrixXd::Identity(kRows, kRows);
+    const Eigen::VectorXd du = J.transpose() * A.ldlt().solve(e);
+    for (int u = 0; u < n; ++u) {
+      for (int d : unknowns.moves[At(u)]) result.q[d] += du[u];
+    }
+    result.q = robots::ClampToLimits(model, result.q);
+  }
+  // Joint limits are the usual reason for a residual: name the joints on one.
+  constexpr double kOnLimit_rad = 1e-9;
+  for (int u = 0; u < n; ++u) {
+    const robots::Joint& j = model.dof_joint(unknowns.dofs[At(u)]);
+    const double v = result.q[unknowns.dofs[At(u)]];
+    if (v <= j.lower_rad + kOnLimit_rad || v >= j.upper_rad - kOnLimit_rad) result.joints_at_limits.push_back(j.name);
+  }
+  return result;
+}
+
+std::string WholeBodyIkResult::Describe() const {
+  std::string s = "residual " + std::to_string(residual) + " in " + worst_task;
+  if (!joints_at_limits.empty()) {
+    s += "; at limits:";
+    for (const auto& j : joints_at_limits) s += " " + j;
+  }
+  return s;
+}
+
+std::string StepStatusName(StepStatus status) {
+  switch (status) {
+    case StepStatus::kOk: return "ok";
+    case StepStatus::kIkFailed: return "leg IK failed";
+    case StepStatus::kOutsideSupport: return "centre of mass outside the support polygon";
+    case StepStatus::kTooFast: return "a joint would pass the servo limit";
+  }
+  return "?";
+}
+
+namespace {
+
+// Builds a whole-body motion tick by tick with the stance sole planted:
+// phases of Cartesian goals solved by leg IK each tick, or joint-space moves;
+// every tick checked against the servo limit and the support polygon.
+class MotionBuilder {
+ public:
+  MotionBuilder(const robots::RobotModel& model, Side stance, const Eigen::Isometry3d& X_WStance,
+                const Eigen::VectorXd& q0, double tick_s, double max_step_deg, double margin_m)
+      : model_(model),
+        stance_(stance),
+        X_WStance_(X_WStance),
+        q_(q0),
+        tick_(tick_s),
+        max_step_(max_step_deg * std::numbers::pi / 180.0),
+        margin_(margin_m) {}
+
+  // Ticks over `duration_s`; goal(s, &g) fills the goal at progress s in (0, 1].
+  // `swing_sole_W(s)` tells where the other sole is (for the support polygon);
+  // in single support only the stance sole counts.
+  template <typename GoalFn>
+  bool Phase(double duration_s, GoalFn goal, bool single_support) {
+    const int ticks = std::max(1, static_cast<int>(std::lround(duration_s / tick_)));
+    for (int k = first_ ? 0 : 1; k <= ticks; ++k) {
+      WholeBodyGoal g;
+      g.stance = stance_;
+      g.X_WStance = X_WStance_;
+      goal(static_cast<double>(k) / ticks, &g);
+      const WholeBodyIkResult ik = SolveWholeBody(model_, g, q_);
+      if (!ik.converged && ik.residual > kIkAcceptance) {
+        return Fail(StepStatus::kIkFailed, "leg IK did not converge at t = " + std::to_string(time_s()) +
+                                               " s (" + ik.Describe() + ")");
+      }
+      if (!Push(ik.q, single_support, g.X_WSwing)) return false;
+    }
+    return true;
+  }
+
+  // A straight joint-space move to q_goal timed by `curve`, held to the limit.
+  bool JointMove(const Eigen::VectorXd& q_goal, const BezierCurve& curve, bool single_support,
+                 const Eigen::Isometry3d& X_WSwing) {
+    TimingDef timing;
+    timing.tick_s = tick_;
+    timing.max_step_rad = max_step_;
+    for (const Eigen::VectorXd& q : TimeSegment(q_, q_goal, curve, timing)) {
+      if (!Push(q, single_support, X_WSwing)) return false;
+    }
+    return true;
+  }
+
+  double time_s() const { return samples_.empty() ? 0.0 : static_cast<double>(samples_.size() - 1) * tick_; }
+  const Eigen::VectorXd& q() const { return q_; }
+  StepStatus status() const { return status_; }
+  const std::string& message() const { return message_; }
+  std::vector<Eigen::VectorXd>& samples() { return samples_; }
+  std::vector<Eigen::Isometry3d>& X_WB() { return X_WB_; }
+  std::vector<Eigen::Vector3d>& com() { return com_; }
+  double min_margin() const { return min_margin_; }
+
+ private:
+  // Leg IK accepted at 0.1 mm / 0.1 mrad: far below what the servos track.
+  static constexpr double kIkAcceptance = 1e-4;
+
+  bool Fail(StepStatus status, std::string message) {
+    status_ = status;
+    message_ = std::move(message);
+    return false;
+  }
+
+  bool Push(const Eigen::VectorXd& q, bool single_support, const Eigen::Isometry3d& X_WSwing) {
+    if (!first_ && (q - q_).cwiseAbs().maxCoeff() > max_step_ * (1.0 + 1e-9)) {
+      return Fail(StepStatus::kTooFast, "a joint would pass the servo limit per tick at t = " +
+                                            std::to_string(time_s()) + " s; lengthen the phases");
+    }
+    first_ = false;
+    q_ = q;
+    const Eigen::Isometry3d X_WB = TorsoFromStance(model_, q, stance_, X_WStance_);
+    robots::Kinematics kin;
+    robots::ForwardKinematics(model_, X_WB, q, &kin);
+    const Eigen::Vector3d com = robots::CenterOfMass(model_, kin);
+    const double margin = single_support
+                              ? SupportMargin(model_, {stance_}, {X_WStance_}, com.head<2>())
+                              : SupportMargin(model_, {stance_, Other(stance_)}, {X_WStance_, X_WSwing},
+                                              com.head<2>());
+    min_margin_ = std::min(min_margin_, margin);
+    samples_.push_back(q);
+    X_WB_.push_back(X_WB);
+    com_.push_back(com);
+    if (margin < margin_) {
+      return Fail(StepStatus::kOutsideSupport,
+                  "the centre of mass comes within " + std::to_string(margin) +
+                      " m of the support edge at t = " + std::to_string(time_s()) + " s (margin " +
+                      std::to_string(margin_) + " m)");
+    }
+    return true;
+  }
+
+  const robots::RobotModel& model_;
+  Side stance_;
+  Eigen::Isometry3d X_WStance_;
+  Eigen::VectorXd q_;
+  double tick_, max_step_, margin_;
+  bool first_ = true;
+  StepStatus status_ = StepStatus::kOk;
+  std::string message_;
+  std::vector<Eigen::VectorXd> samples_;
+  std::vector<Eigen::Isometry3d> X_WB_;
+  std::vector<Eigen::Vector3d> com_;
+  double min_margin_ = std::numeric_limits<double>::infinity();
+};
+
+// The floor point midway along a sole, on the sole frame's line (inside of
+// the box centre): the Nao's hip roll range carries the CoM no further out.
+Eigen::Vector2d OverFoot(const robots::RobotModel& model, Side side, const Eigen::Isometry3d& X_WS) {
+  const SoleFootprint f = FootprintOf(model, side);
+  return (X_WS * Eigen::Vector3d(0.5 * (f.back_m + f.front_m), 0.0, 0.0)).head<2>();
+}
+
+Eigen::Vector3d FloorForward(const Eigen::Isometry3d& X_WB) {
+  Eigen::Vector3d forward = X_WB.linear().col(0);
+  forward.z() = 0;
+  return forward.normalized();
+}
+
+}  // namespace
+
+StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
+                  const Eigen::VectorXd& q0, const StepDef& def) {
+  StepPlan plan;
+  const Side stance = Other(def.stepping);
+  robots::Kinematics kin0;
+  robots::ForwardKinematics(model, X_WB, q0, &kin0);
+  const Eigen::Isometry3d X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
+  const Eigen::Isometry3d X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(def.stepping)).tip_link)];
+  const Eigen::Vector3d forward = FloorForward(X_WB);
+  Eigen::Isometry3d X_WLanded = X_WSwing0;
+  X_WLanded.translation() += def.step_m * forward;
+  plan.X_WStepped = X_WLanded;
+
+  const Eigen::Vector2d com0 = robots::CenterOfMass(model, kin0).head<2>();
+  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance);
+  const Eigen::Vector2d over_landed = OverFoot(model, def.stepping, X_WLanded);
+  const Eigen::Vector2d com_end = over_stance + def.transfer_fraction * (over_landed - over_stance);
+  const Eigen::Matrix3d R_torso = X_WB.linear();
+
+  MotionBuilder b(model, stance, X_WStance, q0, def.tick_s, def.max_step_deg, def.com_margin_m);
+  const bool ok =
+      b.Phase(def.shift_s, [&](double s, WholeBodyGoal* g) {
+        g->X_WSwing = X_WSwing0;
+        g->com_xy_W = com0 + Smooth(s) * (over_stance - com0);
+        g->R_WTorso = R_torso;
+      }, false) &&
+      b.Phase(def.swing_s, [&](double s, WholeBodyGoal* g) {
+        g->X_WSwing = X_WSwing0;
+        g->X_WSwing.translation() += Smooth(s) * def.step_m * forward;
+        g->X_WSwing.translation().z() += def.lift_m * std::sin(std::numbers::pi * s);
+        g->com_xy_W = over_stance;
+        g->R_WTorso = R_torso;
+      }, true) &&
+      [&] {
+        plan.transfer_start_s = b.time_s();
+        return b.Phase(def.transfer_s, [&](double s, WholeBodyGoal* g) {
+          g->X_WSwing = X_WLanded;
+          g->com_xy_W = over_stance + Smooth(s) * (com_end - over_stance);
+          g->R_WTorso = R_torso;
+        }, false);
+      }() &&
+      [&] {
+        plan.transfer_end_s = b.time_s();
+        return b.Phase(def.settle_s, [&](double, WholeBodyGoal* g) {
+          g->X_WSwing = X_WLanded;
+          g->com_xy_W = com_end;
+          g->R_WTorso = R_torso;
+        }, false);
+      }();
+  plan.status = b.status();
+  plan.message = b.message();
+  plan.min_support_margin_m = b.min_margin();
+  if (!ok) return plan;
+  plan.samples = std::move(b.samples());
+  plan.X_WB = std::move(b.X_WB());
+  plan.com_W = std::move(b.com());
+  return plan;
+}
+
+// A kicking foot in the air only leans towards flat: the Nao's ankle roll
+// range cannot keep it flat with the weight over the other foot.
+constexpr double kAirborneSoleWeight = 0.1;
+constexpr double kAirborneFollow = 0.6;
+constexpr int kContinuationSteps = 12;
+
+KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
+                  const Eigen::VectorXd& q0, const Eigen::Vector3d& face_W, const KickDef& def) {
+  KickPlan plan;
+  const Side stance = Other(def.kicking);
+  robots::Kinematics kin0;
+  robots::ForwardKinematics(model, X_WB, q0, &kin0);
+  const Eigen::Isometry3d X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
+  const Eigen::Isometry3d X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(def.kicking)).tip_link)];
+  const Eigen::Vector3d forward = FloorForward(X_WB);
+  plan.attack_direction_W = forward;
+
+  const Eigen::Vector2d com0 = robots::CenterOfMass(model, kin0).head<2>();
+  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance);
+  const Eigen::Matrix3d R_torso = X_WB.linear();
+  // Leaning back is a rotation about the torso's own y axis, away from the target.
+  const Eigen::Matrix3d R_lean = Eigen::AngleAxisd(-def.lean_back_rad, R_torso.col(1)).toRotationMatrix() * R_torso;
+
+  // In the air the kicking foot follows the hips part of the way towards the
+  // stance side: held where it stood, the leg would need more ankle and hip
+  // roll than the Nao has.
+  const Eigen::Vector3d lateral(-forward.y(), forward.x(), 0.0);
+  const double hip_shift = lateral.head<2>().dot(over_stance - com0);
+  Eigen::Isometry3d X_WChamber = X_WSwing0;
+  X_WChamber.translation() += kAirborneFollow * hip_shift * lateral;
+  X_WChamber.translation() += 0.5 * (over_stance - X_WSwing0.translation().head<2>()).dot(forward.head<2>()) * forward;
+  X_WChamber.translation().z() += def.chamber_height_m;
+  // The extended sole: on the kicking leg's line, reach_m past the face,
+  // pitched up so that the sole faces the target.
+  Eigen::Isometry3d X_WExtended = X_WSwing0;
+  const double to_face = (face_W - X_WSwing0.translation()).dot(forward);
+  X_WExtended.translation() += (to_face + def.reach_m) * forward + kAirborneFollow * hip_shift * lateral;
+  X_WExtended.translation().z() = def.height_m;
+  X_WExtended.linear() = Eigen::AngleAxisd(-def.sole_pitch_rad, R_torso.col(1)).toRotationMatrix() * X_WSwing0.linear();
+  plan.sole_goal_W = X_WExtended.translation();
+
+  MotionBuilder b(model, stance, X_WStance, q0, def.tick_s, def.max_step_deg, def.com_margin_m);
+  bool ok =
+      b.Phase(def.shift_s, [&](double s, WholeBodyGoal* g) {
+        g->X_WSwing = X_WSwing0;
+        g->com_xy_W = com0 + Smooth(s) * (over_stance - com0);
+        g->R_WTorso = R_torso;
+      }, false) &&
+      b.Phase(def.chamber_s, [&](double s, WholeBodyGoal* g) {
+        g->swing_orientation_weight = kAirborneSoleWeight;
+        g->X_WSwing = X_WSwing0;
+        g->X_WSwing.translation() += Smooth(s) * (X_WChamber.translation() - X_WSwing0.translation());
+        g->com_xy_W = over_stance;
+        const Eigen::AngleAxisd lean(R_lean * R_torso.transpose());
+        g->R_WTorso = Eigen::AngleAxisd(Smooth(s) * lean.angle(), lean.axis()).toRotationMatrix() * R_torso;
+      }, true);
+  if (ok) {
+    // The extended configuration: leg IK for the kick's end, CoM over the stance foot.
+    WholeBodyGoal g;
+    g.stance = stance;
+    g.X_WStance = X_WStance;
+    g.X_WSwing = X_WExtended;
+    g.com_xy_W = over_stance;
+    g.R_WTorso = R_lean;
+    g.swing_orientation_weight = kAirborneSoleWeight;
+    // Far from the chamber: walk the goal there in small steps (continuation),
+    // so that the damped iteration does not stall against a joint limit.
+    WholeBodyIkResult extended;
+    extended.q = b.q();
+    for (int k = 1; k <= kContinuationSteps; ++k) {
+      const double s = static_cast<double>(k) / kContinuationSteps;
+      WholeBodyGoal partial = g;
+      partial.X_WSwing.translation() =
+          X_WChamber.translation() + s * (X_WExtended.translation() - X_WChamber.translation());
+      partial.X_WSwing.linear() = Eigen::Quaterniond(X_WChamber.linear())
+                                      .slerp(s, Eigen::Quaterniond(X_WExtended.linear()))
+                                      .toRotationMatrix();
+      // The foot pitches up towards the goal as far as the leg's limits let it.
+      partial.swing_orientation_weight = kAirborneSoleWeight;
+      extended = SolveWholeBody(model, partial, extended.q);
+    }
+    if (!extended.converged && extended.residual > 1e-4) {
+      plan.status = StepStatus::kIkFailed;
+      plan.message = "the kick cannot reach the target: leg IK at the extended pose left " +
+                     extended.Describe() + " (move closer, or lower the kick)";
+      return plan;
+    }
+    const Eigen::VectorXd q_chamber = b.q();
+    plan.extend_start_s = b.time_s();
+    ok = b.JointMove(extended.q, Curve(def.fast_end ? CurveType::kB : CurveType::kA), true, X_WExtended);
+    plan.extend_end_s = b.time_s();
+    ok = ok && b.Phase(def.hold_s, [&](double, WholeBodyGoal* h) { *h = g; }, true) &&
+         b.JointMove(q_chamber, Curve(CurveType::kA), true, X_WChamber) &&
+         b.Phase(def.lower_s, [&](double s, WholeBodyGoal* h) {
+           // Airborne until the last tick, which must land flat.
+           h->swing_orientation_weight = s < 1.0 ? kAirborneSoleWeight : 1.0;
+           h->X_WSwing = X_WChamber;
+           h->X_WSwing.translation() += Smooth(s) * (X_WSwing0.translation() - X_WChamber.translation());
+           h->com_xy_W = over_stance;
+           const Eigen::AngleAxisd lean(R_torso * R_lean.transpose());
+           h->R_WTorso = Eigen::AngleAxisd(Smooth(s) * lean.angle(), lean.axis()).toRotationMatrix() * R_lean;
+         }, true) &&
+         b.Phase(def.unshift_s, [&](double s, WholeBodyGoal* h) {
+           h->X_WSwing = X_WSwing0;
+           h->com_xy_W = over_stance + Smooth(s) * (com0 - over_stance);
+           h->R_WTorso = R_torso;
+         }, false);
+  }
+  plan.status = b.status();
+  plan.message = b.message();
+  plan.min_support_margin_m = b.min_margin();
+  if (!ok) return plan;
+  plan.samples = std::move(b.samples());
+  plan.X_WB = std::move(b.X_WB());
+  return plan;
+}
+
+}  // namespace naobox::planner
