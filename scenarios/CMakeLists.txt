@@ -2,7 +2,7 @@ naobox_module(scenarios
   SOURCES model_command.cc scenario.cc names.cc simulation.cc strikes.cc runner.cc scene_builder.cc
           run_commands.cc
   PUBLIC_DEPS naobox::robots naobox::arena
-  PRIVATE_DEPS naobox::render yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS naobox::planner naobox::render yaml-cpp nlohmann_json::nlohmann_json)
 # Relative URDF paths in scenarios fall back to the project's bundled models.
 target_compile_definitions(naobox_scenarios PRIVATE NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")
 

@@ -1,5 +1,6 @@
 #include "naobox/scenarios/names.h"
 
+#include "naobox/planner/punch.h"
 #include "naobox/render/camera.h"
 
 namespace naobox::scenarios {
@@ -15,17 +16,21 @@ const std::vector<std::string>& KickLimbNames() {
 }
 
 const std::vector<std::string>& TargetNames() {
-  static const std::vector<std::string> names{"head", "torso"};
+  static const std::vector<std::string> names{std::string(planner::TargetName(planner::Target::kHead)),
+                                              std::string(planner::TargetName(planner::Target::kTorso))};
   return names;
 }
 
 const std::vector<std::string>& PlannerNames() {
-  static const std::vector<std::string> names{"straight", "potential_field"};
+  static const std::vector<std::string> names{
+      std::string(planner::PathPlannerName(planner::PathPlanner::kStraight)),
+      std::string(planner::PathPlannerName(planner::PathPlanner::kPotentialField))};
   return names;
 }
 
 const std::vector<std::string>& TimingNames() {
-  static const std::vector<std::string> names{"none", "bezier"};
+  static const std::vector<std::string> names{std::string(planner::TimingName(planner::Timing::kNone)),
+                                              std::string(planner::TimingName(planner::Timing::kBezier))};
   return names;
 }
 

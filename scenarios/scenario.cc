@@ -317,6 +317,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       const std::string field = "actions[" + std::to_string(i) + "]";
       r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "punch", "step_strike", "kick"});
       Action a;
+      a.index = static_cast<int>(i);
       a.location = LocationOf(an);
       if (!an["at_s"]) r.Fail(an, field + ".at_s", "required: when the action starts, in s");
       a.at_s = r.Number(an["at_s"], field + ".at_s", 0.0, s.duration_s, "s");

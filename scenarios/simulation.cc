@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "naobox/robots/poses.h"
+#include "naobox/planner/punch.h"
 #include "strikes.h"
 
 namespace naobox::scenarios {
@@ -84,6 +85,19 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
                                           StartPose(*m.models.back(), scenario.robots[r])};
   }
   m.arena = std::make_unique<arena::Arena>(def);
+  // A punch that cannot be planned even from the start (a target out of
+  // reach) is bad input, reported at the action before anything runs.
+  for (const Action& action : scenario.actions) {
+    if (action.kind != Action::Kind::kPunch) continue;
+    const planner::PunchPlan plan = PlanPunchAction(action, *m.arena);
+    if (plan.status == planner::PlanStatus::kUnreachable ||
+        plan.status == planner::PlanStatus::kInvalidRequest) {
+      throw ScenarioError(scenario.file.string() + ":" + std::to_string(action.location.line) + ":" +
+                          std::to_string(action.location.column) + ": error: actions[" +
+                          std::to_string(action.index) + "].punch: " + plan.message +
+                          " (from the start poses; move the robots closer with robots.distance_m)");
+    }
+  }
   m.total_steps = std::llround(scenario.duration_s / scenario.physics.step_s);
 }
 

@@ -1,6 +1,9 @@
 #include "strikes.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "naobox/planner/punch.h"
 
 namespace naobox::scenarios {
 namespace {
@@ -10,7 +13,26 @@ bool InLimb(const robots::RobotModel& model, robots::LimbId id, int link) {
   return std::find(links.begin(), links.end(), link) != links.end();
 }
 
+// The first servo tick at or after t: trajectories start on the tick grid.
+double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
+
 }  // namespace
+
+planner::PunchPlan PlanPunchAction(const Action& action, const arena::Arena& arena) {
+  const int r = action.robot;
+  planner::PunchRequest request;
+  const PunchAction& p = action.punch;
+  robots::ParseLimbName(p.limb, &request.limb);
+  planner::ParseTarget(p.target, &request.target);
+  planner::ParsePlanner(p.planner, &request.planner);
+  planner::ParseTiming(p.timing, &request.timing);
+  request.tick_s = arena.def().servo.tick_s;
+  request.max_step_deg = arena.def().servo.max_step_deg;
+  const arena::RobotState& me = arena.state(r);
+  const arena::RobotState& them = arena.state(1 - r);
+  planner::OpponentGeometry opponent{&arena.model(1 - r), them.X_WB, them.q};
+  return planner::PlanPunch(arena.model(r), me.X_WB, me.q, opponent, request);
+}
 
 void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
   StrikeRecord record;
@@ -18,30 +40,50 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
   record.robot = action.robot;
   record.t_start_s = arena->time_s();
   switch (action.kind) {
-    case Action::Kind::kPunch:
+    case Action::Kind::kPunch: {
       record.kind = "punch";
       record.limb = action.punch.limb;
       record.target = action.punch.target;
       record.planner = action.punch.planner;
       record.timing = action.punch.timing;
+      const planner::PunchPlan plan = PlanPunchAction(action, *arena);
+      record.plan_status = std::string(planner::PlanStatusName(plan.status));
+      record.waypoints = static_cast<int>(plan.raw_waypoints.size());
+      record.feature_waypoints = static_cast<int>(plan.feature_waypoints.size());
+      record.attack_direction_W = plan.attack_direction_W;
+      record.note = plan.message;
+      if (plan.ok() && !plan.samples.empty()) {
+        arena::JointTrajectory trajectory;
+        trajectory.t_start_s = NextTick(arena->time_s(), plan.tick_s);
+        trajectory.tick_s = plan.tick_s;
+        trajectory.dofs = plan.dofs;
+        trajectory.samples = plan.samples;
+        record.planned = true;
+        record.trajectory_ticks = static_cast<int>(plan.samples.size());
+        record.t_start_s = trajectory.t_start_s;
+        arena->CommandTrajectory(action.robot, std::move(trajectory));
+      }
       break;
+    }
     case Action::Kind::kStepStrike:
       record.kind = "step_strike";
       record.limb = action.step_strike.limb;
       record.target = action.step_strike.target;
       record.planner = action.step_strike.planner;
       record.timing = action.step_strike.timing;
+      record.note = "step_strike is not available in this build";
       break;
     case Action::Kind::kKick:
       record.kind = "kick";
       record.limb = action.kick.limb;
       record.target = action.kick.target;
       record.timing = action.kick.timing;
+      record.note = "kick is not available in this build";
       break;
     case Action::Kind::kPose:
       return;
   }
-  throw ScenarioError(record.kind + " actions need the planner, which this build does not have yet");
+  records_.push_back(record);
 }
 
 void StrikeTracker::Update(const arena::Arena& arena) {

@@ -6,10 +6,14 @@
 #include <vector>
 
 #include "naobox/arena/arena.h"
+#include "naobox/planner/punch.h"
 #include "naobox/scenarios/scenario.h"
 #include "naobox/scenarios/simulation.h"
 
 namespace naobox::scenarios {
+
+// The punch an action asks for, planned from the arena's current state.
+planner::PunchPlan PlanPunchAction(const Action& action, const arena::Arena& arena);
 
 class StrikeTracker {
  public:

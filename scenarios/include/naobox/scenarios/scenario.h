@@ -69,6 +69,7 @@ struct Action {
   PunchAction punch;
   StepStrikeAction step_strike;
   KickAction kick;
+  int index = 0;  // position in the actions list, for messages ("actions[3]")
   SourceLocation location;
 };
 
