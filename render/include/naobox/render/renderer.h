@@ -1,0 +1,64 @@
+// Off-screen OpenGL renderer (OSMesa, llvmpipe) for a Scene snapshot.
+#pragma once
+
+#include <memory>
+
+#include "naobox/render/camera.h"
+#include "naobox/render/image.h"
+#include "naobox/render/scene.h"
+
+namespace naobox::render {
+
+struct RenderOptions {
+  int width = 640;   // pixels, >= 16
+  int height = 480;  // pixels, >= 16
+  // Multisample anti-aliasing samples: 0 or 1 = off, else 2, 4 or 8 (llvmpipe
+  // supports up to 8). 4x costs about 1.6 ms per 640x480 frame and still keeps
+  // the pipelined rate above 120 frames/s (docs/rendering.md).
+  int msaa_samples = 4;
+  CameraPreset camera = CameraPreset::kSide;
+  bool shadows = true;  // planar shadows of the primitives on the floor
+  bool overlay = true;  // time, overlay lines, marker labels and scoreboard
+  // Measure draw and read-back separately (adds one GL sync per frame).
+  bool profile = false;
+};
+
+// Wall-clock split of the last Render when RenderOptions::profile is set.
+struct RenderTiming {
+  double draw_s = 0.0;       // building instances, issuing GL and rasterising
+  double read_back_s = 0.0;  // MSAA resolve and copy into the image
+  double overlay_s = 0.0;    // text and labels blended on the CPU
+};
+
+// Owns one OSMesa context, created once. Not thread-safe; may be used from any
+// one thread at a time (the context is made current on each Render).
+class Renderer {
+ public:
+  // Throws std::runtime_error when the options are invalid or no OpenGL 4.5
+  // core context can be created.
+  explicit Renderer(const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws the scene with the options' camera preset fitted to it into *image,
+  // resized to width x height (its storage is reused when large enough).
+  void Render(const Scene& scene, Image* image);
+  // Same with an explicit camera.
+  void Render(const Scene& scene, const CameraView& camera, Image* image);
+  // Convenience: a new image per call.
+  Image Render(const Scene& scene);
+
+  const RenderOptions& options() const;
+  // "4.5 (Core Profile) Mesa 22.3.6" and the like.
+  const char* gl_version() const;
+  const RenderTiming& last_timing() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naobox::render

@@ -1,0 +1,33 @@
+// Text and labels blended into a rendered image on the CPU (private to render/).
+// A few hundred glyphs cost well under 0.1 ms this way, less than a GL text pass.
+#pragma once
+
+#include <Eigen/Core>
+#include <string_view>
+
+#include "naobox/render/image.h"
+#include "naobox/render/scene.h"
+
+namespace naobox::render::internal {
+
+struct Rgb {
+  std::uint8_t r = 255, g = 255, b = 255;
+};
+
+// Glyph size multiplier for an image height: 1 up to 599 rows, 2 from 600 (720p), ...
+int TextScale(int image_height);
+// Width in pixels of a UTF-8 string at a scale.
+int TextWidth(std::string_view utf8, int scale);
+int LineHeight(int scale);
+
+// Draws one line with its top-left corner at (x, y), with a 1-pixel dark shadow;
+// clipped to the image.
+void DrawText(std::string_view utf8, int x, int y, int scale, Rgb color, Image* image);
+// Multiplies the pixels of [x0, x1) x [y0, y1) by factor, clipped to the image.
+void DarkenRect(int x0, int y0, int x1, int y1, float factor, Image* image);
+
+// Time, overlay lines, scoreboard and marker labels. clip_from_world projects
+// marker positions to place their labels.
+void DrawOverlay(const Scene& scene, const Eigen::Matrix4d& clip_from_world, Image* image);
+
+}  // namespace naobox::render::internal

@@ -1,0 +1,608 @@
+#include "naobox/render/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gl_functions.h"
+#include "meshes.h"
+#include "overlay.h"
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+// After glcorearb.h: osmesa.h pulls in the legacy GL/gl.h, whose declarations agree.
+#include <GL/osmesa.h>
+
+namespace naobox::render {
+namespace {
+
+using internal::GlFunctions;
+using internal::MeshData;
+
+constexpr int kSphereSlices = 20;
+constexpr int kSphereStacks = 12;
+constexpr int kCylinderSegments = 20;
+// Smallest scale along any axis (m): keeps the normal correction finite for
+// flat or degenerate primitives.
+constexpr double kMinScaleM = 1e-5;
+// Shadows lie this far above z = 0 so that they win the depth test against the mat.
+constexpr double kShadowLiftM = 0.0015;
+constexpr double kOuterFloorHalfSizeM = 4.0;
+constexpr double kMatThicknessM = 0.03;
+constexpr double kPostRadiusM = 0.025;
+constexpr double kRopeRadiusM = 0.007;
+
+// Linear RGB.
+constexpr Color kFloorColor{0.05f, 0.05f, 0.06f, 1.0f};
+constexpr Color kMatColor{0.62f, 0.62f, 0.58f, 1.0f};
+constexpr Color kBorderColor{0.03f, 0.22f, 0.16f, 1.0f};
+constexpr Color kPostColor{0.55f, 0.56f, 0.58f, 1.0f};
+constexpr Color kRopeColor{0.85f, 0.85f, 0.82f, 1.0f};
+constexpr std::array<float, 4> kClearColorSrgb = {0.16f, 0.17f, 0.20f, 1.0f};
+constexpr std::array<float, 4> kShadowColor = {0.0f, 0.0f, 0.0f, 0.45f};
+
+constexpr const char* kVertexShader = R"(#version 450 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in mat4 i_model;        // world from unit mesh, scale included
+layout(location = 6) in vec3 i_inv_scale2;   // 1 / scale^2 per axis, for the normals
+layout(location = 7) in vec4 i_color;
+uniform mat4 u_clip_from_world;
+uniform mat4 u_flatten;  // projects onto the floor along the light for shadows; else identity
+out vec3 v_normal_W;
+out vec4 v_color;
+void main() {
+  gl_Position = u_clip_from_world * (u_flatten * (i_model * vec4(a_position, 1.0)));
+  // mat3(model) = R S, so R S (n / s^2) = R (n / s): the inverse-transpose normal.
+  v_normal_W = mat3(i_model) * (a_normal * i_inv_scale2);
+  v_color = i_color;
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 450 core
+in vec3 v_normal_W;
+in vec4 v_color;
+uniform int u_mode;           // 0 lit, 1 shadow, 2 emissive marker
+uniform vec3 u_to_light_W;    // unit vector towards the directional light
+uniform vec4 u_shadow_color;
+out vec4 o_color;
+void main() {
+  if (u_mode == 1) {
+    o_color = u_shadow_color;
+    return;
+  }
+  vec3 n = normalize(v_normal_W);
+  float diffuse = max(dot(n, u_to_light_W), 0.0);
+  // Ambient rises a little towards the sky so that faces away from the light keep their shape.
+  float ambient = 0.26 + 0.08 * n.z;
+  vec3 linear = v_color.rgb * (u_mode == 2 ? 0.8 + 0.35 * diffuse : ambient + 0.78 * diffuse);
+  o_color = vec4(pow(clamp(linear, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);  // to sRGB
+}
+)";
+
+// Per-instance attributes, laid out as the vertex shader reads them.
+struct Instance {
+  std::array<float, 16> model;  // column-major
+  std::array<float, 3> inv_scale2;
+  std::array<float, 4> color;
+};
+static_assert(sizeof(Instance) == 23 * sizeof(float));
+
+enum MeshKind { kBoxMesh = 0, kSphereMesh = 1, kCylinderMesh = 2, kMeshKinds = 3 };
+
+// A run of instances of one mesh in the instance buffer.
+struct Batch {
+  MeshKind mesh = kBoxMesh;
+  GLuint first = 0;
+  GLsizei count = 0;
+};
+
+Instance MakeInstance(const Eigen::Isometry3d& X_WP, const Eigen::Vector3d& scale,
+                      const Color& color) {
+  const Eigen::Vector3d s = scale.cwiseAbs().cwiseMax(Eigen::Vector3d::Constant(kMinScaleM));
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  model.topLeftCorner<3, 3>() = X_WP.linear() * s.asDiagonal();
+  model.topRightCorner<3, 1>() = X_WP.translation();
+  Instance instance;
+  const Eigen::Matrix4f model_f = model.cast<float>();
+  std::copy(model_f.data(), model_f.data() + 16, instance.model.begin());
+  for (int i = 0; i < 3; ++i) {
+    instance.inv_scale2[static_cast<std::size_t>(i)] = static_cast<float>(1.0 / (s[i] * s[i]));
+  }
+  instance.color = {color.r, color.g, color.b, color.a};
+  return instance;
+}
+
+Eigen::Isometry3d Translation(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+// Cylinder pose whose local z runs from a to b.
+Eigen::Isometry3d Segment(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b_W - a_W).toRotationMatrix();
+  X.translation() = 0.5 * (a_W + b_W);
+  return X;
+}
+
+// The ring: outer floor, mat with border, corner posts and ropes.
+void AddRing(const Ring& ring, std::vector<Instance>* boxes, std::vector<Instance>* cylinders) {
+  const double cx = ring.center_W.x(), cy = ring.center_W.y();
+  const double h = std::max(ring.half_size_m, 0.05);
+  const double b = std::clamp(ring.border_m, 0.0, 0.5 * h);
+  const double mat_z = -0.5 * kMatThicknessM;  // mat top at z = 0
+  // Outer floor slightly below the mat's bottom edge.
+  boxes->push_back(MakeInstance(
+      Translation(cx, cy, -kMatThicknessM - 0.005),
+      Eigen::Vector3d(2 * kOuterFloorHalfSizeM, 2 * kOuterFloorHalfSizeM, 0.01), kFloorColor));
+  boxes->push_back(MakeInstance(Translation(cx, cy, mat_z),
+                                Eigen::Vector3d(2 * (h - b), 2 * (h - b), kMatThicknessM),
+                                kMatColor));
+  if (b > 0.0) {
+    // Four strips that tile the border without overlapping (no z-fighting).
+    for (int sign : {-1, 1}) {
+      boxes->push_back(MakeInstance(Translation(cx, cy + sign * (h - 0.5 * b), mat_z),
+                                    Eigen::Vector3d(2 * h, b, kMatThicknessM), kBorderColor));
+      boxes->push_back(MakeInstance(Translation(cx + sign * (h - 0.5 * b), cy, mat_z),
+                                    Eigen::Vector3d(b, 2 * (h - b), kMatThicknessM), kBorderColor));
+    }
+  }
+  const double post_height = std::max(ring.post_height_m, 0.05);
+  const double c = h - 0.5 * b;  // posts stand on the border's corners
+  const std::array<Eigen::Vector2d, 4> corners = {
+      Eigen::Vector2d(cx - c, cy - c), Eigen::Vector2d(cx + c, cy - c),
+      Eigen::Vector2d(cx + c, cy + c), Eigen::Vector2d(cx - c, cy + c)};
+  for (const Eigen::Vector2d& corner : corners) {
+    cylinders->push_back(MakeInstance(Translation(corner.x(), corner.y(), 0.5 * post_height),
+                                      Eigen::Vector3d(kPostRadiusM, kPostRadiusM, post_height),
+                                      kPostColor));
+  }
+  const int ropes = std::clamp(ring.rope_count, 0, 16);
+  for (int r = 0; r < ropes; ++r) {
+    // Evenly spaced, the top rope just under the post tops.
+    const double z = post_height * 0.92 * (r + 1) / ropes;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const Eigen::Vector2d& a = corners[k];
+      const Eigen::Vector2d& e = corners[(k + 1) % corners.size()];
+      Eigen::Isometry3d X =
+          Segment(Eigen::Vector3d(a.x(), a.y(), z), Eigen::Vector3d(e.x(), e.y(), z));
+      cylinders->push_back(
+          MakeInstance(X, Eigen::Vector3d(kRopeRadiusM, kRopeRadiusM, (e - a).norm()), kRopeColor));
+    }
+  }
+}
+
+Instance PrimitiveInstance(const Primitive& primitive) {
+  switch (primitive.type) {
+    case PrimitiveType::kBox:
+      return MakeInstance(primitive.X_WP, primitive.box_size_m, primitive.color);
+    case PrimitiveType::kSphere:
+      return MakeInstance(primitive.X_WP, Eigen::Vector3d::Constant(primitive.radius_m),
+                          primitive.color);
+    case PrimitiveType::kCylinder:
+      return MakeInstance(
+          primitive.X_WP,
+          Eigen::Vector3d(primitive.radius_m, primitive.radius_m, primitive.length_m),
+          primitive.color);
+  }
+  return MakeInstance(primitive.X_WP, Eigen::Vector3d::Zero(), primitive.color);
+}
+
+std::array<float, 16> ToFloat(const Eigen::Matrix4d& m) {
+  std::array<float, 16> out;
+  const Eigen::Matrix4f m_f = m.cast<float>();
+  std::copy(m_f.data(), m_f.data() + 16, out.begin());
+  return out;
+}
+
+// Flattens points onto the plane z = lift along the light direction.
+Eigen::Matrix4d FlattenAlong(const Eigen::Vector3d& to_light_W, double lift) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  const double lz = to_light_W.z();
+  m(0, 2) = -to_light_W.x() / lz;
+  m(1, 2) = -to_light_W.y() / lz;
+  m(0, 3) = to_light_W.x() * lift / lz;
+  m(1, 3) = to_light_W.y() * lift / lz;
+  m(2, 2) = 0.0;
+  m(2, 3) = lift;
+  return m;
+}
+
+double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options;
+  OSMesaContext context = nullptr;
+  GlFunctions gl;
+  std::string version;
+  // OSMesa's colour buffer, bound once: every OSMesaMakeCurrent re-creates the
+  // framebuffer's textures (measured: ~20 ms of page faults per 640x480 frame),
+  // so frames are copied out of here instead of binding the caller's image.
+  std::vector<std::uint8_t> framebuffer;
+
+  GLuint program = 0;
+  GLint u_clip_from_world = -1, u_flatten = -1, u_mode = -1, u_to_light = -1, u_shadow_color = -1;
+  std::array<GLuint, kMeshKinds> vaos{};
+  std::array<GLuint, kMeshKinds> vertex_buffers{};
+  std::array<GLuint, kMeshKinds> index_buffers{};
+  std::array<GLsizei, kMeshKinds> index_counts{};
+  GLuint instance_buffer = 0;
+  GLsizeiptr instance_capacity = 0;
+  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
+
+  std::vector<Instance> instances;
+  RenderTiming timing;
+
+  explicit Impl(const RenderOptions& opts) : options(opts) {}
+  ~Impl() { Destroy(); }
+
+  void Create();
+  void Destroy();
+  void MakeCurrent();
+  GLuint Compile(GLenum type, const char* source);
+  void UploadMesh(MeshKind kind, const MeshData& mesh);
+  void Draw(const Batch& batch);
+  void RenderFrame(const Scene& scene, const CameraView& camera, Image* image);
+};
+
+void Renderer::Impl::MakeCurrent() {
+  if (!OSMesaMakeCurrent(context, framebuffer.data(), GL_UNSIGNED_BYTE, options.width,
+                         options.height)) {
+    throw std::runtime_error("OSMesa renderer: OSMesaMakeCurrent failed");
+  }
+  // Top row first in memory: OSMesa flips while copying out, cheaper than us.
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+}
+
+GLuint Renderer::Impl::Compile(GLenum type, const char* source) {
+  const GLuint shader = gl.CreateShader(type);
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = GL_FALSE;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    std::string log(4096, '\0');
+    GLsizei length = 0;
+    gl.GetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), &length, log.data());
+    log.resize(static_cast<std::size_t>(std::max(length, 0)));
+    gl.DeleteShader(shader);
+    throw std::runtime_error("OSMesa renderer: shader does not compile: " + log);
+  }
+  return shader;
+}
+
+void Renderer::Impl::UploadMesh(MeshKind kind, const MeshData& mesh) {
+  const auto k = static_cast<std::size_t>(kind);
+  gl.GenVertexArrays(1, &vaos[k]);
+  gl.GenBuffers(1, &vertex_buffers[k]);
+  gl.GenBuffers(1, &index_buffers[k]);
+  gl.BindVertexArray(vaos[k]);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffers[k]);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                mesh.vertices.data(), GL_STATIC_DRAW);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffers[k]);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                mesh.indices.data(), GL_STATIC_DRAW);
+  index_counts[k] = static_cast<GLsizei>(mesh.indices.size());
+  // GL takes buffer offsets as pointers.
+  const auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), offset(0));
+  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), offset(3 * sizeof(float)));
+  gl.BindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+  for (GLuint column = 0; column < 4; ++column) {
+    gl.EnableVertexAttribArray(2 + column);
+    gl.VertexAttribPointer(2 + column, 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                           offset(offsetof(Instance, model) + column * 4 * sizeof(float)));
+    gl.VertexAttribDivisor(2 + column, 1);
+  }
+  gl.EnableVertexAttribArray(6);
+  gl.VertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                         offset(offsetof(Instance, inv_scale2)));
+  gl.VertexAttribDivisor(6, 1);
+  gl.EnableVertexAttribArray(7);
+  gl.VertexAttribPointer(7, 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                         offset(offsetof(Instance, color)));
+  gl.VertexAttribDivisor(7, 1);
+  gl.BindVertexArray(0);
+}
+
+void Renderer::Impl::Create() {
+#if defined(__GLIBC__)
+  // llvmpipe mallocs its triangle bins in 64 KB blocks (~6 MB for a 640x480
+  // frame of the fixture) and frees them after every frame; with glibc's
+  // default 128 KB trim threshold the heap shrinks and every frame page-faults
+  // it back: measured 25 ms instead of ~10 ms of CPU per frame. Keeping up to
+  // 64 MB of freed heap is a process-wide but harmless setting.
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+  const bool msaa = options.msaa_samples > 1;
+  // Without MSAA the OSMesa framebuffer itself needs depth and stencil.
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            msaa ? 0 : 24,
+                            OSMESA_STENCIL_BITS,
+                            msaa ? 0 : 8,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
+  context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (context == nullptr) {
+    throw std::runtime_error(
+        "OSMesa renderer: cannot create an OpenGL 3.3+ core context "
+        "(OSMesaCreateContextAttribs failed; is libOSMesa from Mesa >= 17 with llvmpipe?)");
+  }
+  framebuffer.resize(static_cast<std::size_t>(options.width) *
+                     static_cast<std::size_t>(options.height) * Image::kChannels);
+  MakeCurrent();
+  internal::LoadGlFunctions(&gl);
+  const auto* version_string = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  if (version_string == nullptr) {
+    throw std::runtime_error("OSMesa renderer: glGetString(GL_VERSION) returned null");
+  }
+  version = version_string;
+
+  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  program = gl.CreateProgram();
+  gl.AttachShader(program, vs);
+  gl.AttachShader(program, fs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint linked = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (linked != GL_TRUE) {
+    std::string log(4096, '\0');
+    GLsizei length = 0;
+    gl.GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), &length, log.data());
+    log.resize(static_cast<std::size_t>(std::max(length, 0)));
+    throw std::runtime_error("OSMesa renderer: shader program does not link: " + log);
+  }
+  u_clip_from_world = gl.GetUniformLocation(program, "u_clip_from_world");
+  u_flatten = gl.GetUniformLocation(program, "u_flatten");
+  u_mode = gl.GetUniformLocation(program, "u_mode");
+  u_to_light = gl.GetUniformLocation(program, "u_to_light_W");
+  u_shadow_color = gl.GetUniformLocation(program, "u_shadow_color");
+
+  gl.GenBuffers(1, &instance_buffer);
+  UploadMesh(kBoxMesh, internal::MakeUnitBox());
+  UploadMesh(kSphereMesh, internal::MakeUnitSphere(kSphereSlices, kSphereStacks));
+  UploadMesh(kCylinderMesh, internal::MakeUnitCylinder(kCylinderSegments));
+
+  if (msaa) {
+    GLint max_samples = 0;
+    gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (options.msaa_samples > max_samples) {
+      throw std::runtime_error(
+          "OSMesa renderer: msaa_samples = " + std::to_string(options.msaa_samples) +
+          " but this OpenGL allows " + std::to_string(max_samples));
+    }
+    gl.GenFramebuffers(1, &msaa_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    gl.GenRenderbuffers(1, &msaa_color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, options.msaa_samples, GL_RGBA8,
+                                      options.width, options.height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+    gl.GenRenderbuffers(1, &msaa_depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, options.msaa_samples, GL_DEPTH24_STENCIL8,
+                                      options.width, options.height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                               msaa_depth);
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("OSMesa renderer: multisample framebuffer incomplete (status " +
+                               std::to_string(status) + ")");
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  if (const GLenum error = gl.GetError(); error != GL_NO_ERROR) {
+    throw std::runtime_error("OSMesa renderer: OpenGL error " + std::to_string(error) +
+                             " while setting up");
+  }
+}
+
+void Renderer::Impl::Destroy() {
+  if (context == nullptr) return;
+  // GL objects die with the context; deleting them first would need it current.
+  OSMesaDestroyContext(context);
+  context = nullptr;
+}
+
+void Renderer::Impl::Draw(const Batch& batch) {
+  if (batch.count == 0) return;
+  const auto k = static_cast<std::size_t>(batch.mesh);
+  gl.BindVertexArray(vaos[k]);
+  gl.DrawElementsInstancedBaseInstance(GL_TRIANGLES, index_counts[k], GL_UNSIGNED_INT, nullptr,
+                                       batch.count, batch.first);
+}
+
+void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, Image* image) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  image->Resize(options.width, options.height);
+  // Only after another renderer or thread used OSMesa (see `framebuffer`).
+  if (OSMesaGetCurrentContext() != context) MakeCurrent();
+
+  // Instances grouped by mesh: ring boxes, primitive boxes, ring cylinders,
+  // primitive cylinders, primitive spheres, marker spheres. The primitives'
+  // runs are drawn a second time, flattened, as shadows.
+  std::vector<Instance> ring_boxes, ring_cylinders;
+  AddRing(scene.ring, &ring_boxes, &ring_cylinders);
+  std::array<std::vector<Instance>, kMeshKinds> primitive_instances;
+  for (const Primitive& primitive : scene.primitives) {
+    const MeshKind kind = primitive.type == PrimitiveType::kBox      ? kBoxMesh
+                          : primitive.type == PrimitiveType::kSphere ? kSphereMesh
+                                                                     : kCylinderMesh;
+    primitive_instances[static_cast<std::size_t>(kind)].push_back(PrimitiveInstance(primitive));
+  }
+  std::vector<Instance> markers;
+  for (const Marker& marker : scene.markers) {
+    markers.push_back(MakeInstance(Translation(marker.p_W.x(), marker.p_W.y(), marker.p_W.z()),
+                                   Eigen::Vector3d::Constant(marker.radius_m), marker.color));
+  }
+  instances.clear();
+  const auto append = [this](MeshKind mesh, const std::vector<Instance>& run) {
+    Batch batch{mesh, static_cast<GLuint>(instances.size()), static_cast<GLsizei>(run.size())};
+    instances.insert(instances.end(), run.begin(), run.end());
+    return batch;
+  };
+  const std::array<Batch, 2> ring_batches = {append(kBoxMesh, ring_boxes),
+                                             append(kCylinderMesh, ring_cylinders)};
+  std::array<Batch, kMeshKinds> primitive_batches;
+  for (int k = 0; k < kMeshKinds; ++k) {
+    primitive_batches[static_cast<std::size_t>(k)] =
+        append(static_cast<MeshKind>(k), primitive_instances[static_cast<std::size_t>(k)]);
+  }
+  const Batch marker_batch = append(kSphereMesh, markers);
+
+  gl.BindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+  const auto bytes = static_cast<GLsizeiptr>(instances.size() * sizeof(Instance));
+  // Orphan and refill: lets the driver skip waiting on the previous frame.
+  gl.BufferData(GL_ARRAY_BUFFER, std::max<GLsizeiptr>(bytes, 1), instances.data(), GL_STREAM_DRAW);
+
+  const double aspect = static_cast<double>(options.width) / options.height;
+  const Eigen::Matrix4d clip_from_world = ClipFromView(camera, aspect) * ViewFromWorld(camera);
+  // Light from above, behind the side camera's left shoulder.
+  const Eigen::Vector3d to_light_W = Eigen::Vector3d(-0.35, -0.55, 1.0).normalized();
+  const std::array<float, 16> clip_f = ToFloat(clip_from_world);
+  const std::array<float, 16> identity_f = ToFloat(Eigen::Matrix4d::Identity());
+  const std::array<float, 16> flatten_f = ToFloat(FlattenAlong(to_light_W, kShadowLiftM));
+  const std::array<float, 3> to_light_f = {static_cast<float>(to_light_W.x()),
+                                           static_cast<float>(to_light_W.y()),
+                                           static_cast<float>(to_light_W.z())};
+
+  gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  gl.Viewport(0, 0, options.width, options.height);
+  gl.ClearColor(kClearColorSrgb[0], kClearColorSrgb[1], kClearColorSrgb[2], kClearColorSrgb[3]);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  gl.UseProgram(program);
+  gl.UniformMatrix4fv(u_clip_from_world, 1, GL_FALSE, clip_f.data());
+  gl.UniformMatrix4fv(u_flatten, 1, GL_FALSE, identity_f.data());
+  gl.Uniform3fv(u_to_light, 1, to_light_f.data());
+  gl.Uniform4fv(u_shadow_color, 1, kShadowColor.data());
+  gl.Uniform1i(u_mode, 0);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.DepthMask(GL_TRUE);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
+  gl.Disable(GL_BLEND);
+  gl.Disable(GL_STENCIL_TEST);
+  for (const Batch& batch : ring_batches) Draw(batch);
+  for (const Batch& batch : primitive_batches) Draw(batch);
+
+  if (options.shadows && !scene.primitives.empty()) {
+    // Each pixel darkens once however many shadows overlap: the stencil counts.
+    gl.UniformMatrix4fv(u_flatten, 1, GL_FALSE, flatten_f.data());
+    gl.Uniform1i(u_mode, 1);
+    gl.Disable(GL_CULL_FACE);  // flattening flips the winding of half the faces
+    gl.DepthMask(GL_FALSE);
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilFunc(GL_EQUAL, 0, 0xFF);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    for (const Batch& batch : primitive_batches) Draw(batch);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_BLEND);
+    gl.DepthMask(GL_TRUE);
+    gl.Enable(GL_CULL_FACE);
+    gl.UniformMatrix4fv(u_flatten, 1, GL_FALSE, identity_f.data());
+  }
+  gl.Uniform1i(u_mode, 2);
+  Draw(marker_batch);
+  gl.BindVertexArray(0);
+
+  Clock::time_point t1 = t0;
+  if (options.profile) {
+    gl.Finish();
+    t1 = Clock::now();
+  }
+  if (msaa_fbo != 0) {
+    // Resolve into the OSMesa framebuffer, which glFinish copies into the image.
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,
+                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  gl.Finish();
+  if (const GLenum error = gl.GetError(); error != GL_NO_ERROR) {
+    throw std::runtime_error("OSMesa renderer: OpenGL error " + std::to_string(error) +
+                             " while drawing");
+  }
+  std::copy(framebuffer.begin(), framebuffer.end(), image->pixels.begin());
+  const Clock::time_point t2 = Clock::now();
+  if (options.overlay) internal::DrawOverlay(scene, clip_from_world, image);
+  const Clock::time_point t3 = Clock::now();
+  if (options.profile) {
+    timing.draw_s = Seconds(t0, t1);
+    timing.read_back_s = Seconds(t1, t2);
+  } else {
+    timing.draw_s = Seconds(t0, t2);
+    timing.read_back_s = 0.0;
+  }
+  timing.overlay_s = Seconds(t2, t3);
+}
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {
+  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
+    throw std::runtime_error("OSMesa renderer: image size " + std::to_string(options.width) + "x" +
+                             std::to_string(options.height) + " out of range (16..8192 per side)");
+  }
+  if (options.msaa_samples < 0) {
+    throw std::runtime_error("OSMesa renderer: msaa_samples must be >= 0");
+  }
+  impl_->Create();
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+void Renderer::Render(const Scene& scene, Image* image) {
+  const double aspect = static_cast<double>(impl_->options.width) / impl_->options.height;
+  impl_->RenderFrame(scene, FitCamera(impl_->options.camera, scene, aspect), image);
+}
+
+void Renderer::Render(const Scene& scene, const CameraView& camera, Image* image) {
+  impl_->RenderFrame(scene, camera, image);
+}
+
+Image Renderer::Render(const Scene& scene) {
+  Image image;
+  Render(scene, &image);
+  return image;
+}
+
+const RenderOptions& Renderer::options() const { return impl_->options; }
+const char* Renderer::gl_version() const { return impl_->version.c_str(); }
+const RenderTiming& Renderer::last_timing() const { return impl_->timing; }
+
+}  // namespace naobox::render
