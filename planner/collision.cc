@@ -139,9 +139,9 @@ bool CollisionScene::Touches(int fixed_link) const {
   return false;
 }
 
-int CollisionScene::FirstTouchedExcept(const std::vector<int>& except) const {
+int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double within_m) const {
   int first = -1;
-  for (const LinkContact& c : Contacts()) {
+  for (const LinkContact& c : Contacts(within_m)) {
     if (std::find(except.begin(), except.end(), c.fixed_link) != except.end()) continue;
     if (first < 0 || c.fixed_link < first) first = c.fixed_link;
   }

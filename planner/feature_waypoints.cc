@@ -34,12 +34,13 @@ std::vector<int> ExtractFeatureWaypoints(const std::vector<Eigen::VectorXd>& pat
 
 JointMoveChecker::JointMoveChecker(const robots::RobotModel& moving, const Eigen::Isometry3d& X_WB,
                                    CollisionScene* scene, std::vector<int> allowed_fixed_links,
-                                   double resolution_rad)
+                                   double resolution_rad, double clearance_m)
     : moving_(&moving),
       X_WB_(X_WB),
       scene_(scene),
       allowed_(std::move(allowed_fixed_links)),
       resolution_rad_(resolution_rad),
+      clearance_m_(clearance_m),
       queries_(std::make_shared<long>(0)) {}
 
 bool JointMoveChecker::operator()(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
@@ -53,7 +54,7 @@ bool JointMoveChecker::operator()(const Eigen::VectorXd& from, const Eigen::Vect
     robots::ForwardKinematics(*moving_, X_WB_, q, &kin);
     scene_->SetMoving(kin);
     ++*queries_;
-    if (scene_->FirstTouchedExcept(allowed_) >= 0) return false;
+    if (scene_->FirstTouchedExcept(allowed_, clearance_m_) >= 0) return false;
   }
   return true;
 }

@@ -17,7 +17,8 @@ namespace {
 constexpr size_t kStrikingDofIndex = 3;
 
 // Residual distances are looked for this far; beyond it the residual reads
-// as this value (the limb is nowhere near the target).
+// as this value (the limb is nowhere near the target). Only asked for once a
+// path ends: a distance query over every link pair costs ~20x a contact query.
 constexpr double kResidualHorizon_m = 1.0;
 
 // Radius of a sphere about the shape's centre that holds the shape.
@@ -138,7 +139,8 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
   }
   if (!(request.step_m > 0.0) || request.max_iterations <= 0 || !(request.tick_s > 0.0) ||
       !(request.max_step_deg > 0.0) || !(request.feature_check_resolution_rad > 0.0) ||
-      request.follow_through_m < 0.0 || !(request.bezier_duration_scale > 0.0)) {
+      request.follow_through_m < 0.0 || !(request.bezier_duration_scale > 0.0) ||
+      request.feature_clearance_m < 0.0) {
     return invalid("step_m, max_iterations, tick_s, max_step_deg, feature_check_resolution_rad and "
                    "bezier_duration_scale must be positive, follow_through_m not negative");
   }
@@ -198,7 +200,7 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
   CollisionScene scene(attacker, scene_links, defender, opponent.X_WB, opponent.q);
   scene.SetMoving(kin);
   plan.raw_waypoints.push_back(q);
-  ContactState contact = Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m);
+  ContactState contact = Classify(scene, plan.attacking_links, plan.target_link, kTouchDistance_m);
   const SlicePlane axes = SlicePlane::Through(p, plan.attack_direction_W);
   int stalled = 0;
   bool done = false;
@@ -248,16 +250,17 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
     plan.raw_waypoints.push_back(q);
     plan.iterations = it + 1;
     scene.SetMoving(kin);
-    contact = Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m);
+    contact = Classify(scene, plan.attacking_links, plan.target_link, kTouchDistance_m);
     if (stalled >= kStuckIterations && !contact.target && contact.obstacle < 0) {
       plan.status = PlanStatus::kIkStuck;
       plan.message = "the striking point stopped moving after " + std::to_string(plan.iterations) +
-                     " iterations (joint limits or a singularity), " + Fmt(contact.residual_m) +
+                     " iterations (joint limits or a singularity), " +
+                     Fmt(Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m).residual_m) +
                      " m from the target";
       done = true;
     }
   }
-  plan.residual_m = contact.residual_m;
+  plan.residual_m = Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m).residual_m;
   plan.contact_point_W = p;
   if (!plan.ok()) return plan;
 
@@ -265,7 +268,8 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
   // on, are where the strike is meant to land.
   std::vector<int> allowed{plan.target_link};
   if (plan.status == PlanStatus::kBlocked) allowed.push_back(plan.blocking_link);
-  const JointMoveChecker checker(attacker, X_WB, &scene, allowed, request.feature_check_resolution_rad);
+  const JointMoveChecker checker(attacker, X_WB, &scene, allowed, request.feature_check_resolution_rad,
+                                 request.feature_clearance_m);
   plan.feature_indices = ExtractFeatureWaypoints(plan.raw_waypoints, checker);
   for (int i : plan.feature_indices) plan.feature_waypoints.push_back(plan.raw_waypoints[static_cast<size_t>(i)]);
 
@@ -302,6 +306,9 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
     std::vector<Eigen::VectorXd> waypoints = plan.feature_waypoints;
     std::vector<CurveType> curves(waypoints.size() > 1 ? waypoints.size() - 1 : 0, request.curve);
     if (!curves.empty()) curves.back() = request.last_curve;
+    for (size_t i = 0; i < curves.size() && i < request.segment_curves.size(); ++i) {
+      curves[i] = request.segment_curves[i];
+    }
     if (!plan.follow_through.empty() && waypoints.size() >= 2) {
       // Extend the striking segment to the follow-through end when that move
       // is free; else strike to the contact and follow through on a segment
@@ -311,7 +318,7 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
         waypoints.back() = plan.follow_through.back();
       } else {
         waypoints.push_back(plan.follow_through.back());
-        curves.push_back(request.last_curve);
+        curves.push_back(curves.back());
       }
     }
     for (auto& w : waypoints) w = Select(w, limb.dofs);

@@ -73,13 +73,27 @@ std::vector<Eigen::VectorXd> TimeSegment(const Eigen::VectorXd& a, const Eigen::
   // Each tick advances the curve's time by dt from where the progress is;
   // where that would pass the limit the progress advances linearly at the
   // limit instead (and the curve resumes from there).
+  std::vector<double> steps;
   double s = 0.0;
   while (s < 1.0) {
     const double t_next = curve.Inverse(s) + dt;
     const double s_curve = t_next >= 1.0 ? 1.0 : curve(t_next);
-    s = std::min({s_curve, s + ds_max, 1.0});
-    // Progress within rounding of the end is the end.
-    if (1.0 - s < 1e-12) s = 1.0;
+    const double next = 1.0 - std::min({s_curve, s + ds_max, 1.0}) < 1e-12 ? 1.0 : std::min(s_curve, s + ds_max);
+    steps.push_back(next - s);
+    s = next;
+  }
+  // A run at the limit that reaches the end would finish on a short
+  // remainder; it goes first in the run instead, so that the segment ends at
+  // the limit (the run is one straight line, only its timing changes).
+  auto at_limit = [&](double step) { return step >= ds_max * (1.0 - 1e-9); };
+  if (steps.size() >= 2 && !at_limit(steps.back()) && at_limit(steps[steps.size() - 2])) {
+    size_t first = steps.size() - 2;
+    while (first > 0 && at_limit(steps[first - 1])) --first;
+    std::rotate(steps.begin() + static_cast<std::ptrdiff_t>(first), steps.end() - 1, steps.end());
+  }
+  s = 0.0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    s = i + 1 == steps.size() ? 1.0 : s + steps[i];
     out.push_back(a + s * (b - a));
   }
   return out;

@@ -228,7 +228,7 @@ class MotionBuilder {
  public:
   MotionBuilder(const robots::RobotModel& model, Side stance, const Eigen::Isometry3d& X_WStance,
                 const Eigen::VectorXd& q0, double tick_s, double max_step_deg, double margin_m)
-      : model_(model),
+      : model_(&model),
         stance_(stance),
         X_WStance_(X_WStance),
         q_(q0),
@@ -239,6 +239,14 @@ class MotionBuilder {
   // Ticks over `duration_s`; goal(s, &g) fills the goal at progress s in (0, 1].
   // `swing_sole_W(s)` tells where the other sole is (for the support polygon);
   // in single support only the stance sole counts.
+  // During the next Phase, the non-leg joints `dofs` blend smoothly to `goal`
+  // (the IK moves only the legs; the CoM task accounts for the rest).
+  void BlendUpperBody(const std::vector<int>& dofs, const Eigen::VectorXd& goal) {
+    blend_dofs_ = dofs;
+    blend_from_ = q_;
+    blend_to_ = goal;
+  }
+
   template <typename GoalFn>
   bool Phase(double duration_s, GoalFn goal, bool single_support) {
     const int ticks = std::max(1, static_cast<int>(std::lround(duration_s / tick_)));
@@ -246,23 +254,75 @@ class MotionBuilder {
       WholeBodyGoal g;
       g.stance = stance_;
       g.X_WStance = X_WStance_;
-      goal(static_cast<double>(k) / ticks, &g);
-      const WholeBodyIkResult ik = SolveWholeBody(model_, g, q_);
+      const double s = static_cast<double>(k) / ticks;
+      goal(s, &g);
+      Eigen::VectorXd q_start = q_;
+      for (int d : blend_dofs_) q_start[d] = blend_from_[d] + Smooth(s) * (blend_to_[d] - blend_from_[d]);
+      const WholeBodyIkResult ik = SolveWholeBody(*model_, g, q_start);
       if (!ik.converged && ik.residual > kIkAcceptance) {
         return Fail(StepStatus::kIkFailed, "leg IK did not converge at t = " + std::to_string(time_s()) +
                                                " s (" + ik.Describe() + ")");
       }
       if (!Push(ik.q, single_support, g.X_WSwing)) return false;
     }
+    blend_dofs_.clear();
+    return true;
+  }
+
+  // A Cartesian move: goal(p, &g) for path progress p in [0, 1], p following
+  // `curve` over `ticks` nominal ticks; where the curve would take a joint
+  // past the servo limit the progress is cut back to what the limit allows
+  // (bisection) and the move takes longer, as the report's sub-interpolation.
+  template <typename GoalFn>
+  bool CartesianMove(int ticks, const BezierCurve& curve, GoalFn goal, bool single_support) {
+    double p = 0.0;
+    int k = 0;
+    for (int guard = 0; p < 1.0; ++guard) {
+      if (guard > kMaxMoveTicks) return Fail(StepStatus::kTooFast, "the move needs more than " + std::to_string(kMaxMoveTicks) + " ticks");
+      const double wanted = std::max(p, std::min(1.0, curve(std::min(1.0, static_cast<double>(k + 1) / ticks))));
+      auto solve = [&](double at, WholeBodyIkResult* out) {
+        WholeBodyGoal g;
+        g.stance = stance_;
+        g.X_WStance = X_WStance_;
+        goal(at, &g);
+        *out = SolveWholeBody(*model_, g, q_);
+        return (out->converged || out->residual <= kIkAcceptance);
+      };
+      WholeBodyIkResult ik;
+      double at = wanted;
+      if (!solve(at, &ik)) return Fail(StepStatus::kIkFailed, "leg IK did not converge at t = " + std::to_string(time_s()) + " s (" + ik.Describe() + ")");
+      if ((ik.q - q_).cwiseAbs().maxCoeff() > max_step_) {
+        double lo = p, hi = wanted;
+        for (int it = 0; it < 12; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          WholeBodyIkResult trial;
+          if (solve(mid, &trial) && (trial.q - q_).cwiseAbs().maxCoeff() <= max_step_) {
+            lo = mid;
+            ik = trial;
+          } else {
+            hi = mid;
+          }
+        }
+        if (lo <= p) return Fail(StepStatus::kTooFast, "no progress within the servo limit at t = " + std::to_string(time_s()) + " s");
+        at = lo;
+      } else {
+        ++k;  // on schedule: the clock advances
+      }
+      WholeBodyGoal g;
+      goal(at, &g);
+      if (!Push(ik.q, single_support, g.X_WSwing)) return false;
+      p = at;
+    }
     return true;
   }
 
   // A straight joint-space move to q_goal timed by `curve`, held to the limit.
   bool JointMove(const Eigen::VectorXd& q_goal, const BezierCurve& curve, bool single_support,
-                 const Eigen::Isometry3d& X_WSwing) {
+                 const Eigen::Isometry3d& X_WSwing, double duration_scale = 1.0) {
     TimingDef timing;
     timing.tick_s = tick_;
     timing.max_step_rad = max_step_;
+    timing.bezier_duration_scale = duration_scale;
     for (const Eigen::VectorXd& q : TimeSegment(q_, q_goal, curve, timing)) {
       if (!Push(q, single_support, X_WSwing)) return false;
     }
@@ -281,6 +341,7 @@ class MotionBuilder {
  private:
   // Leg IK accepted at 0.1 mm / 0.1 mrad: far below what the servos track.
   static constexpr double kIkAcceptance = 1e-4;
+  static constexpr int kMaxMoveTicks = 200;
 
   bool Fail(StepStatus status, std::string message) {
     status_ = status;
@@ -289,19 +350,23 @@ class MotionBuilder {
   }
 
   bool Push(const Eigen::VectorXd& q, bool single_support, const Eigen::Isometry3d& X_WSwing) {
-    if (!first_ && (q - q_).cwiseAbs().maxCoeff() > max_step_ * (1.0 + 1e-9)) {
-      return Fail(StepStatus::kTooFast, "a joint would pass the servo limit per tick at t = " +
-                                            std::to_string(time_s()) + " s; lengthen the phases");
+    Eigen::Index fastest = 0;
+    if (!first_ && (q - q_).cwiseAbs().maxCoeff(&fastest) > max_step_ * (1.0 + 1e-9)) {
+      return Fail(StepStatus::kTooFast,
+                  model_->dof_name(static_cast<int>(fastest)) + " would move " +
+                      std::to_string(std::abs(q[fastest] - q_[fastest])) +
+                      " rad in one tick (limit " + std::to_string(max_step_) + ") at t = " +
+                      std::to_string(time_s()) + " s; lengthen the phases");
     }
     first_ = false;
     q_ = q;
-    const Eigen::Isometry3d X_WB = TorsoFromStance(model_, q, stance_, X_WStance_);
+    const Eigen::Isometry3d X_WB = TorsoFromStance(*model_, q, stance_, X_WStance_);
     robots::Kinematics kin;
-    robots::ForwardKinematics(model_, X_WB, q, &kin);
-    const Eigen::Vector3d com = robots::CenterOfMass(model_, kin);
+    robots::ForwardKinematics(*model_, X_WB, q, &kin);
+    const Eigen::Vector3d com = robots::CenterOfMass(*model_, kin);
     const double margin = single_support
-                              ? SupportMargin(model_, {stance_}, {X_WStance_}, com.head<2>())
-                              : SupportMargin(model_, {stance_, Other(stance_)}, {X_WStance_, X_WSwing},
+                              ? SupportMargin(*model_, {stance_}, {X_WStance_}, com.head<2>())
+                              : SupportMargin(*model_, {stance_, Other(stance_)}, {X_WStance_, X_WSwing},
                                               com.head<2>());
     min_margin_ = std::min(min_margin_, margin);
     samples_.push_back(q);
@@ -316,7 +381,7 @@ class MotionBuilder {
     return true;
   }
 
-  const robots::RobotModel& model_;
+  const robots::RobotModel* model_;
   Side stance_;
   Eigen::Isometry3d X_WStance_;
   Eigen::VectorXd q_;
@@ -328,6 +393,8 @@ class MotionBuilder {
   std::vector<Eigen::Isometry3d> X_WB_;
   std::vector<Eigen::Vector3d> com_;
   double min_margin_ = std::numeric_limits<double>::infinity();
+  std::vector<int> blend_dofs_;
+  Eigen::VectorXd blend_from_, blend_to_;
 };
 
 // The floor point midway along a sole, on the sole frame's line (inside of
@@ -407,8 +474,11 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
 // A kicking foot in the air only leans towards flat: the Nao's ankle roll
 // range cannot keep it flat with the weight over the other foot.
 constexpr double kAirborneSoleWeight = 0.1;
-constexpr double kAirborneFollow = 0.6;
 constexpr int kContinuationSteps = 12;
+// Arms during a kick: elbows lifted and out, clear of the raised knee.
+const std::vector<std::pair<std::string_view, double>> kKickArms = {
+    {"LShoulderPitch", -0.9}, {"LShoulderRoll", 0.45}, {"LElbowYaw", -1.2}, {"LElbowRoll", -1.3},
+    {"RShoulderPitch", -0.9}, {"RShoulderRoll", -0.45}, {"RElbowYaw", 1.2}, {"RElbowRoll", 1.3}};
 
 KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
                   const Eigen::VectorXd& q0, const Eigen::Vector3d& face_W, const KickDef& def) {
@@ -422,7 +492,13 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   plan.attack_direction_W = forward;
 
   const Eigen::Vector2d com0 = robots::CenterOfMass(model, kin0).head<2>();
-  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance);
+  // The CoM goes just inside the stance sole's inner edge: far enough in for
+  // the margin, no further, so that the hips shift (and the kicking leg must
+  // roll) as little as possible.
+  const SoleFootprint f = FootprintOf(model, stance);
+  const double inner = stance == Side::kLeft ? f.right_m + def.com_inset_m : f.left_m - def.com_inset_m;
+  const Eigen::Vector2d over_stance =
+      (X_WStance * Eigen::Vector3d(0.5 * (f.back_m + f.front_m), inner, 0.0)).head<2>();
   const Eigen::Matrix3d R_torso = X_WB.linear();
   // Leaning back is a rotation about the torso's own y axis, away from the target.
   const Eigen::Matrix3d R_lean = Eigen::AngleAxisd(-def.lean_back_rad, R_torso.col(1)).toRotationMatrix() * R_torso;
@@ -433,19 +509,33 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   const Eigen::Vector3d lateral(-forward.y(), forward.x(), 0.0);
   const double hip_shift = lateral.head<2>().dot(over_stance - com0);
   Eigen::Isometry3d X_WChamber = X_WSwing0;
-  X_WChamber.translation() += kAirborneFollow * hip_shift * lateral;
-  X_WChamber.translation() += 0.5 * (over_stance - X_WSwing0.translation().head<2>()).dot(forward.head<2>()) * forward;
+  X_WChamber.translation() += def.airborne_follow * hip_shift * lateral;
+  X_WChamber.translation() += def.chamber_forward_m * forward;
   X_WChamber.translation().z() += def.chamber_height_m;
   // The extended sole: on the kicking leg's line, reach_m past the face,
   // pitched up so that the sole faces the target.
   Eigen::Isometry3d X_WExtended = X_WSwing0;
   const double to_face = (face_W - X_WSwing0.translation()).dot(forward);
-  X_WExtended.translation() += (to_face + def.reach_m) * forward + kAirborneFollow * hip_shift * lateral;
+  X_WExtended.translation() += (to_face + def.reach_m) * forward + def.airborne_follow * hip_shift * lateral;
   X_WExtended.translation().z() = def.height_m;
   X_WExtended.linear() = Eigen::AngleAxisd(-def.sole_pitch_rad, R_torso.col(1)).toRotationMatrix() * X_WSwing0.linear();
   plan.sole_goal_W = X_WExtended.translation();
 
+  // The raised knee would strike the robot's own elbows in guard: the arms
+  // open and lift while the weight shifts, and come back at the end.
+  std::vector<int> arm_dofs;
+  Eigen::VectorXd arms_open = q0;
+  for (robots::LimbId arm : {robots::LimbId::kLArm, robots::LimbId::kRArm}) {
+    for (int d : model.limb(arm).dofs) arm_dofs.push_back(d);
+  }
+  for (const auto& [joint, angle] : kKickArms) {
+    const int d = model.FindDof(joint);
+    if (d >= 0) arms_open[d] = angle;
+  }
+  arms_open = robots::ClampToLimits(model, arms_open);
+
   MotionBuilder b(model, stance, X_WStance, q0, def.tick_s, def.max_step_deg, def.com_margin_m);
+  b.BlendUpperBody(arm_dofs, arms_open);
   bool ok =
       b.Phase(def.shift_s, [&](double s, WholeBodyGoal* g) {
         g->X_WSwing = X_WSwing0;
@@ -491,9 +581,15 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
                      extended.Describe() + " (move closer, or lower the kick)";
       return plan;
     }
+    (void)extended;
     const Eigen::VectorXd q_chamber = b.q();
     plan.extend_start_s = b.time_s();
-    ok = b.JointMove(extended.q, Curve(def.fast_end ? CurveType::kB : CurveType::kA), true, X_WExtended);
+    // The strike: a joint-space move from the chamber to the extended pose,
+    // timed by the curve and held to the servo limit. The chamber is high
+    // enough (knee up, foot tucked) that the path never dips the toes into
+    // the floor.
+    ok = b.JointMove(extended.q, Curve(def.fast_end ? CurveType::kB : CurveType::kA), true, X_WExtended,
+                     def.extend_duration_scale);
     plan.extend_end_s = b.time_s();
     ok = ok && b.Phase(def.hold_s, [&](double, WholeBodyGoal* h) { *h = g; }, true) &&
          b.JointMove(q_chamber, Curve(CurveType::kA), true, X_WChamber) &&
@@ -506,6 +602,7 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
            const Eigen::AngleAxisd lean(R_torso * R_lean.transpose());
            h->R_WTorso = Eigen::AngleAxisd(Smooth(s) * lean.angle(), lean.axis()).toRotationMatrix() * R_lean;
          }, true) &&
+         (b.BlendUpperBody(arm_dofs, q0), true) &&
          b.Phase(def.unshift_s, [&](double s, WholeBodyGoal* h) {
            h->X_WSwing = X_WSwing0;
            h->com_xy_W = over_stance + Smooth(s) * (com0 - over_stance);

@@ -46,8 +46,9 @@ class CollisionScene {
   std::vector<LinkContact> Contacts(double max_distance_m = kTouchDistance_m) const;
   // Whether any moving link touches fixed link `fixed_link`.
   bool Touches(int fixed_link) const;
-  // The first fixed link (in link order) touched that is not in `except`; -1 if none.
-  int FirstTouchedExcept(const std::vector<int>& except) const;
+  // The first fixed link (in link order) not in `except` that a moving link
+  // touches, or comes closer to than within_m; -1 if none.
+  int FirstTouchedExcept(const std::vector<int>& except, double within_m = kTouchDistance_m) const;
   // Smallest signed distance from the moving links to `fixed_link`, or
   // max_distance_m when farther than that.
   double Distance(int fixed_link, double max_distance_m) const;

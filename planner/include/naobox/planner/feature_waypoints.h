@@ -30,13 +30,13 @@ std::vector<int> ExtractFeatureWaypoints(const std::vector<Eigen::VectorXd>& pat
 
 // Joint-space straight moves of `moving` (root at X_WB) checked in `scene`:
 // sampled so that no dof changes more than resolution_rad between samples
-// (ends included); a move is blocked when a moving link touches a fixed link
-// that is not in `allowed_fixed_links`.
+// (ends included); a move is blocked when a moving link comes closer than
+// clearance_m to a fixed link that is not in `allowed_fixed_links`.
 class JointMoveChecker {
  public:
   JointMoveChecker(const robots::RobotModel& moving, const Eigen::Isometry3d& X_WB,
                    CollisionScene* scene, std::vector<int> allowed_fixed_links,
-                   double resolution_rad);
+                   double resolution_rad, double clearance_m = kTouchDistance_m);
   bool operator()(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
   // Collision queries made so far (for tests and benchmarks).
   long queries() const { return *queries_; }
@@ -47,6 +47,7 @@ class JointMoveChecker {
   CollisionScene* scene_;
   std::vector<int> allowed_;
   double resolution_rad_;
+  double clearance_m_;
   std::shared_ptr<long> queries_;  // shared so that copies (std::function) count together
 };
 

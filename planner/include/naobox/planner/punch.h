@@ -53,13 +53,24 @@ struct PunchRequest {
   // dof changes more than this between checked configurations; 0.005 rad
   // moves a point 0.22 m from the shoulder by at most 1.1 mm per joint).
   double feature_check_resolution_rad = 0.005;
+  // ... and must keep this far from the defender's links other than the
+  // target (m). The report's check is contact only (0); executed at speed,
+  // the arm strays from the joint-space line by a few millimetres (servo lag
+  // and torque limits differ per joint).
+  double feature_clearance_m = 0.005;
 
-  // Bezier timing: curve of every segment but the last, and of the last one
-  // (the one that strikes). The report's literal reading is B then A; B on
-  // the last segment as well keeps the fist fastest at impact (docs/planner.md
-  // compares both in physics).
-  CurveType curve = CurveType::kB;
+  // Bezier timing: the curve of every segment but the last, and of the last
+  // one (the strike). The report's sentence read literally is B then A (the
+  // fist slows at impact); B everywhere keeps it fast at impact but stops
+  // dead at every intermediate waypoint (a B segment ends at the limit, the
+  // next starts from rest), which in physics back-drives the shoulder past
+  // the servo limit. A then B (the report's labels swapped) measured best:
+  // docs/planner.md compares the three in physics.
+  CurveType curve = CurveType::kA;
   CurveType last_curve = CurveType::kB;
+  // Per segment, overriding the two above where given (segment i joins
+  // feature waypoints i and i + 1; segments past the list's end keep them).
+  std::vector<CurveType> segment_curves;
   double bezier_duration_scale = 1.0;  // see TimingDef
 
   // Hit through the target (Bezier timing): the striking segment ends this

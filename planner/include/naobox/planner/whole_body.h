@@ -85,10 +85,13 @@ struct StepDef {
   double lift_m = 0.012;        // sole clearance during the swing
   double shift_s = 0.6;         // CoM from between the feet to over the stance foot
   double swing_s = 0.5;         // the stepping foot in the air
-  double transfer_s = 0.35;     // CoM from the stance foot onto the stepped foot
+  // CoM from the stance foot onto the stepped foot. Measured in physics:
+  // 0.35 s throws the robot over (the CoM accelerates at ~2 m/s^2, moving the
+  // ZMP 6 cm); 0.6 s stands with 1 degree of tilt.
+  double transfer_s = 0.6;
   // Where the transfer ends, as a fraction of the way from the stance foot's
-  // centre to the stepped foot's centre.
-  double transfer_fraction = 0.75;
+  // centre to the stepped foot's centre (0.5: between the feet).
+  double transfer_fraction = 0.5;
   // The CoM stays at least this far inside the support polygon.
   double com_margin_m = 0.01;
   double settle_s = 0.3;        // hold at the end
@@ -122,23 +125,33 @@ struct KickDef {
   Side kicking = Side::kRight;
   double shift_s = 0.8;      // CoM over the stance foot
   double chamber_s = 0.5;    // knee up: the sole lifted chamber_height_m, still flat
-  double chamber_height_m = 0.09;
+  double chamber_height_m = 0.1;
+  double chamber_forward_m = 0.04;  // and moved forward this much (less ankle flexion)
+  // In the air the kicking foot follows the hips this fraction of the way
+  // towards the stance side (held where it stood, the leg would need more hip
+  // and ankle roll than the Nao has; all the way, it would rub the stance leg).
+  double airborne_follow = 0.6;
   // The kick: from the chamber to the extended leg, joint space, timed by the
   // curve (B: fastest at the end) and held to the servo limit.
   bool fast_end = true;      // curve B; false: curve A (slowing at the end)
-  double hold_s = 0.1;       // extended
+  // The extension's duration as a multiple of the shortest the servo limit
+  // allows. At 1 the hip motors (3 N m) cannot lift the leg that fast: the
+  // reaction pitches the torso forward and the leg never straightens.
+  double extend_duration_scale = 2.0;
+  double hold_s = 0.2;       // extended
   double retract_s = 0.5;    // back to the chamber
   double lower_s = 0.5;      // sole back on the floor where it was
   double unshift_s = 0.8;    // CoM back between the feet
   // Where the sole goes: `reach_m` beyond the target's near face along the
   // attack direction (hit through it), at `height_m` above the floor, pitched
   // up by sole_pitch_rad (pi/2: the sole faces the target).
-  double reach_m = 0.03;
-  double height_m = 0.2;
-  double sole_pitch_rad = 1.2;
+  double reach_m = 0.02;
+  double height_m = 0.17;
+  double sole_pitch_rad = 1.5;
   // The torso leans back this much during the kick (rad), for reach and balance.
   double lean_back_rad = 0.12;
   double com_margin_m = 0.005;  // CoM inside the stance sole by at least this
+  double com_inset_m = 0.02;    // CoM goal: this far inside the stance sole's inner edge
   double tick_s = 0.02;
   double max_step_deg = 10.0;
 };

@@ -1,0 +1,83 @@
+// The planner on the Table I requests (docs/planner.md): one IK step, a
+// collision query, and each of the four punches planned end to end.
+#include <benchmark/benchmark.h>
+
+#include "../planner/test_setup.h"
+#include "naobox/planner/collision.h"
+#include "naobox/planner/ik.h"
+#include "naobox/planner/punch.h"
+
+namespace {
+
+using naobox::planner::PathPlanner;
+using naobox::planner::Timing;
+namespace planner = naobox::planner;
+namespace robots = naobox::robots;
+using planner::testing::Nao;
+using planner::testing::Pose;
+
+void BM_IkStep(benchmark::State& state) {
+  const Eigen::VectorXd q = Pose("guard");
+  robots::Kinematics kin;
+  for (auto _ : state) {
+    // What one planner iteration pays for the IK: FK, the Jacobian, the SVD.
+    robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
+    const planner::IkStepResult r =
+        planner::IkStep(Nao(), kin, robots::LimbId::kRArm, q, Eigen::Vector3d(5e-4, 0, 0));
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+BENCHMARK(BM_IkStep);
+
+void BM_IkStepDampedLeastSquares(benchmark::State& state) {
+  const Eigen::VectorXd q = Pose("guard");
+  robots::Kinematics kin;
+  planner::IkOptions options;
+  options.method = planner::IkMethod::kDampedLeastSquares;
+  for (auto _ : state) {
+    robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
+    const planner::IkStepResult r =
+        planner::IkStep(Nao(), kin, robots::LimbId::kRArm, q, Eigen::Vector3d(5e-4, 0, 0), options);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+BENCHMARK(BM_IkStepDampedLeastSquares);
+
+void BM_CollisionQuery(benchmark::State& state) {
+  // The arm against the guarding defender, as every planner iteration asks.
+  const Eigen::VectorXd q = Pose("guard");
+  planner::CollisionScene scene(Nao(), Nao().limb(robots::LimbId::kRArm).links, Nao(),
+                                planner::testing::BluePose(), q);
+  robots::Kinematics kin;
+  robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
+  for (auto _ : state) {
+    scene.SetMoving(kin);
+    benchmark::DoNotOptimize(scene.Contacts(1.0).size());
+  }
+}
+BENCHMARK(BM_CollisionQuery);
+
+void Plan(benchmark::State& state, PathPlanner path, Timing timing) {
+  planner::PunchRequest request;
+  request.planner = path;
+  request.timing = timing;
+  const planner::OpponentGeometry blue = planner::testing::Blue();
+  const Eigen::VectorXd q = Pose("guard");
+  size_t raw = 0;
+  for (auto _ : state) {
+    const planner::PunchPlan plan = planner::PlanPunch(Nao(), planner::testing::RedPose(), q, blue, request);
+    raw = plan.raw_waypoints.size();
+    benchmark::DoNotOptimize(plan.samples.data());
+  }
+  state.counters["raw_waypoints"] = static_cast<double>(raw);
+}
+void BM_PlanStraight(benchmark::State& s) { Plan(s, PathPlanner::kStraight, Timing::kNone); }
+void BM_PlanStraightBezier(benchmark::State& s) { Plan(s, PathPlanner::kStraight, Timing::kBezier); }
+void BM_PlanPotentialField(benchmark::State& s) { Plan(s, PathPlanner::kPotentialField, Timing::kNone); }
+void BM_PlanBezierPotentialField(benchmark::State& s) { Plan(s, PathPlanner::kPotentialField, Timing::kBezier); }
+BENCHMARK(BM_PlanStraight)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanStraightBezier)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanPotentialField)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanBezierPotentialField)->Unit(benchmark::kMillisecond);
+
+}  // namespace

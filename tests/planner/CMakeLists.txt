@@ -1,0 +1,10 @@
+# Planner unit tests: pure functions, no physics.
+naobox_test(planner_test
+  SOURCES ik_test.cc collision_test.cc potential_field_test.cc feature_waypoints_test.cc
+          timing_test.cc punch_test.cc
+  LIBS naobox::planner)
+
+# The four Table I motions executed in the arena, against stored expectations.
+naobox_test(planner_physics_test
+  SOURCES table1_physics_test.cc
+  LIBS naobox::planner naobox::arena)

@@ -1,0 +1,86 @@
+#include "naobox/planner/collision.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "test_setup.h"
+
+namespace naobox::planner {
+namespace {
+
+using testing::Nao;
+using testing::Pose;
+
+// GJK on spheres and boxes converges to ~1e-9 m; the margin is part of the
+// shape (shapes.h), so distances are those of the URDF's primitives.
+constexpr double kDistanceTolerance_m = 1e-6;
+
+Eigen::Isometry3d At(double x, double y = 0.0, double z = 0.0) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << x, y, z;
+  return X;
+}
+
+TEST(CollisionTest, SphereDistancesAreAnalytic) {
+  // Two heads (spheres r = 0.06 at the same height) side by side along x.
+  const int head = Nao().FindLink("head");
+  const Eigen::VectorXd q = Pose("guard");
+  CollisionScene scene(Nao(), {head}, Nao(), At(0.0), q);
+  for (double dx : {0.30, 0.2, 0.15, 0.121}) {
+    scene.SetMoving(At(dx), q);
+    EXPECT_NEAR(scene.Distance(head, 0.5), dx - 0.12, kDistanceTolerance_m) << dx;
+    EXPECT_FALSE(scene.Touches(head));
+  }
+  scene.SetMoving(At(0.11), q);
+  EXPECT_NEAR(scene.Distance(head, 0.5), -0.01, kDistanceTolerance_m);
+  EXPECT_TRUE(scene.Touches(head));
+}
+
+TEST(CollisionTest, BoxDistancesAreAnalytic) {
+  // Torso boxes (0.1 deep) facing each other: gap = offset - 0.1.
+  const Eigen::VectorXd q = Pose("zero");
+  CollisionScene scene(Nao(), {0}, Nao(), At(0.0), q);
+  scene.SetMoving(At(0.13), q);
+  EXPECT_NEAR(scene.Distance(0, 0.5), 0.03, kDistanceTolerance_m);
+  scene.SetMoving(At(0.0, 0.0, 0.25), q);  // stacked: boxes 0.19 tall, 0.06 apart
+  EXPECT_NEAR(scene.Distance(0, 0.5), 0.06, kDistanceTolerance_m);
+  scene.SetMoving(At(0.0, 0.0, 0.15), q);
+  EXPECT_TRUE(scene.Touches(0));
+}
+
+TEST(CollisionTest, ContactsNameTheLinksAndRespectExclusions) {
+  // Red's right fist pushed into blue's guard at the Table I distance.
+  const Eigen::VectorXd q = Pose("guard");
+  const auto& arm = Nao().limb(robots::LimbId::kRArm);
+  CollisionScene scene(Nao(), arm.links, Nao(), testing::BluePose(), q);
+  // Only links with shapes take part (r_fist is a frame).
+  for (int l : scene.moving_links()) EXPECT_FALSE(Nao().link(l).collisions.empty());
+  scene.SetMoving(testing::RedPose(), q);
+  EXPECT_TRUE(scene.Contacts().empty());
+  EXPECT_EQ(scene.FirstTouchedExcept({}), -1);
+  // Far apart pairs are reported when asked for, closest first.
+  const auto near = scene.Contacts(0.05);
+  ASSERT_FALSE(near.empty());
+  for (size_t i = 1; i < near.size(); ++i) EXPECT_LE(near[i - 1].distance_m, near[i].distance_m);
+  // Slide red forward 6 cm: its right hand meets blue's left hand.
+  scene.SetMoving(testing::RedPose() * At(0.06), q);
+  const int l_hand = Nao().FindLink("l_hand");
+  EXPECT_TRUE(scene.Touches(l_hand));
+  std::vector<int> touched;
+  for (const LinkContact& c : scene.Contacts()) {
+    EXPECT_LE(c.distance_m, kTouchDistance_m);
+    EXPECT_TRUE(std::find(scene.moving_links().begin(), scene.moving_links().end(), c.moving_link) !=
+                scene.moving_links().end());
+    touched.push_back(c.fixed_link);
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  ASSERT_GE(touched.size(), 2u);  // the hand and more of blue's arm
+  EXPECT_EQ(scene.FirstTouchedExcept({}), touched[0]);
+  EXPECT_EQ(scene.FirstTouchedExcept({touched[0]}), touched[1]);
+  EXPECT_EQ(scene.FirstTouchedExcept(touched), -1);
+}
+
+}  // namespace
+}  // namespace naobox::planner
