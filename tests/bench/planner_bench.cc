@@ -43,8 +43,10 @@ void BM_IkStepDampedLeastSquares(benchmark::State& state) {
 }
 BENCHMARK(BM_IkStepDampedLeastSquares);
 
-void BM_CollisionQuery(benchmark::State& state) {
-  // The arm against the guarding defender, as every planner iteration asks.
+// The arm against the guarding defender: the contact query every planner
+// iteration and every feature-waypoint check makes, and the distance query
+// (every link pair within 1 m) that gives a plan its residual.
+void CollisionQuery(benchmark::State& state, double within_m) {
   const Eigen::VectorXd q = Pose("guard");
   planner::CollisionScene scene(Nao(), Nao().limb(robots::LimbId::kRArm).links, Nao(),
                                 planner::testing::BluePose(), q);
@@ -52,10 +54,13 @@ void BM_CollisionQuery(benchmark::State& state) {
   robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
   for (auto _ : state) {
     scene.SetMoving(kin);
-    benchmark::DoNotOptimize(scene.Contacts(1.0).size());
+    benchmark::DoNotOptimize(scene.Contacts(within_m).size());
   }
 }
-BENCHMARK(BM_CollisionQuery);
+void BM_ContactQuery(benchmark::State& s) { CollisionQuery(s, planner::kTouchDistance_m); }
+void BM_DistanceQuery(benchmark::State& s) { CollisionQuery(s, 1.0); }
+BENCHMARK(BM_ContactQuery);
+BENCHMARK(BM_DistanceQuery);
 
 void Plan(benchmark::State& state, PathPlanner path, Timing timing) {
   planner::PunchRequest request;
