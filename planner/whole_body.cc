@@ -124,7 +124,21 @@ double SupportMargin(const robots::RobotModel& model, const std::vector<Side>& s
 
 WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBodyGoal& goal,
                                  const Eigen::VectorXd& q_init, const WholeBodyIkOptions& options) {
-  const LegUnknowns unknowns = LegDofs(model);
+  LegUnknowns unknowns = LegDofs(model);
+  if (goal.hold_swing_leg) {
+    const auto& swing_dofs = model.limb(LegOf(Other(goal.stance))).dofs;
+    LegUnknowns stance_only;
+    for (size_t u = 0; u < unknowns.dofs.size(); ++u) {
+      bool moves_swing = false;
+      for (int d : unknowns.moves[u]) {
+        moves_swing = moves_swing || std::find(swing_dofs.begin(), swing_dofs.end(), d) != swing_dofs.end();
+      }
+      if (moves_swing) continue;
+      stance_only.dofs.push_back(unknowns.dofs[u]);
+      stance_only.moves.push_back(unknowns.moves[u]);
+    }
+    unknowns = stance_only;
+  }
   const int n = static_cast<int>(unknowns.dofs.size());
   const int stance_link = model.limb(LegOf(goal.stance)).tip_link;
   const int swing_link = model.limb(LegOf(Other(goal.stance))).tip_link;
@@ -146,8 +160,10 @@ WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBod
     e.segment<3>(3) = goal.X_WSwing.translation() - X_WSw.translation();
     e.segment<2>(6) = goal.com_xy_W - com.head<2>();
     e.segment<2>(8) = RotationError(goal.R_WTorso, result.X_WB.linear()).head<2>();
-    const bool soft_orientation = goal.swing_orientation_weight < 1.0;
-    if (soft_orientation) e.segment<3>(0) *= goal.swing_orientation_weight;
+    const double swing_weight = goal.hold_swing_leg ? 0.0 : 1.0;
+    e.segment<3>(3) *= swing_weight;
+    const bool soft_orientation = goal.hold_swing_leg || goal.swing_orientation_weight < 1.0;
+    if (soft_orientation) e.segment<3>(0) *= goal.hold_swing_leg ? 0.0 : goal.swing_orientation_weight;
     Eigen::Index worst = 0;
     result.residual = e.tail<kRows - 3>().cwiseAbs().maxCoeff(&worst);
     worst += 3;
@@ -171,9 +187,9 @@ WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBod
     const Eigen::Vector3d p_S = kin.X_WL[At(stance_link)].translation();
     Eigen::MatrixXd J_full(kRows, model.num_dofs());
     J_full.block(0, 0, 3, model.num_dofs()) =
-        goal.swing_orientation_weight * (J_W.topRows<3>() - J_S.topRows<3>());
+        (goal.hold_swing_leg ? 0.0 : goal.swing_orientation_weight) * (J_W.topRows<3>() - J_S.topRows<3>());
     J_full.block(3, 0, 3, model.num_dofs()) =
-        J_W.bottomRows<3>() - J_S.bottomRows<3>() + Skew(X_WSw.translation() - p_S) * J_S.topRows<3>();
+        swing_weight * (J_W.bottomRows<3>() - J_S.bottomRows<3>() + Skew(X_WSw.translation() - p_S) * J_S.topRows<3>());
     const Eigen::Matrix3Xd J_com = J_C - J_S.bottomRows<3>() + Skew(com - p_S) * J_S.topRows<3>();
     J_full.block(6, 0, 2, model.num_dofs()) = J_com.topRows<2>();
     J_full.block(8, 0, 2, model.num_dofs()) = -J_S.topRows<2>();
@@ -239,9 +255,10 @@ class MotionBuilder {
   // Ticks over `duration_s`; goal(s, &g) fills the goal at progress s in (0, 1].
   // `swing_sole_W(s)` tells where the other sole is (for the support polygon);
   // in single support only the stance sole counts.
-  // During the next Phase, the non-leg joints `dofs` blend smoothly to `goal`
-  // (the IK moves only the legs; the CoM task accounts for the rest).
-  void BlendUpperBody(const std::vector<int>& dofs, const Eigen::VectorXd& goal) {
+  // During the next Phase, the joints `dofs` blend smoothly to `goal`: joints
+  // the IK does not move (arms; the swing leg with hold_swing_leg), whose
+  // motion the CoM task accounts for.
+  void BlendJoints(const std::vector<int>& dofs, const Eigen::VectorXd& goal) {
     blend_dofs_ = dofs;
     blend_from_ = q_;
     blend_to_ = goal;
@@ -474,7 +491,7 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
 // A kicking foot in the air only leans towards flat: the Nao's ankle roll
 // range cannot keep it flat with the weight over the other foot.
 constexpr double kAirborneSoleWeight = 0.1;
-constexpr int kContinuationSteps = 12;
+constexpr double kLimitClearance_rad = 0.02;  // keep joint goals off their limit stops
 // Arms during a kick: elbows lifted and out, clear of the raised knee.
 const std::vector<std::pair<std::string_view, double>> kKickArms = {
     {"LShoulderPitch", -0.9}, {"LShoulderRoll", 0.45}, {"LElbowYaw", -1.2}, {"LElbowRoll", -1.3},
@@ -512,14 +529,7 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   X_WChamber.translation() += def.airborne_follow * hip_shift * lateral;
   X_WChamber.translation() += def.chamber_forward_m * forward;
   X_WChamber.translation().z() += def.chamber_height_m;
-  // The extended sole: on the kicking leg's line, reach_m past the face,
-  // pitched up so that the sole faces the target.
-  Eigen::Isometry3d X_WExtended = X_WSwing0;
-  const double to_face = (face_W - X_WSwing0.translation()).dot(forward);
-  X_WExtended.translation() += (to_face + def.reach_m) * forward + def.airborne_follow * hip_shift * lateral;
-  X_WExtended.translation().z() = def.height_m;
-  X_WExtended.linear() = Eigen::AngleAxisd(-def.sole_pitch_rad, R_torso.col(1)).toRotationMatrix() * X_WSwing0.linear();
-  plan.sole_goal_W = X_WExtended.translation();
+  Eigen::Isometry3d X_WExtended = X_WChamber;  // set once the extended pose is solved
 
   // The raised knee would strike the robot's own elbows in guard: the arms
   // open and lift while the weight shifts, and come back at the end.
@@ -535,7 +545,7 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   arms_open = robots::ClampToLimits(model, arms_open);
 
   MotionBuilder b(model, stance, X_WStance, q0, def.tick_s, def.max_step_deg, def.com_margin_m);
-  b.BlendUpperBody(arm_dofs, arms_open);
+  b.BlendJoints(arm_dofs, arms_open);
   bool ok =
       b.Phase(def.shift_s, [&](double s, WholeBodyGoal* g) {
         g->X_WSwing = X_WSwing0;
@@ -551,38 +561,59 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
         g->R_WTorso = Eigen::AngleAxisd(Smooth(s) * lean.angle(), lean.axis()).toRotationMatrix() * R_torso;
       }, true);
   if (ok) {
-    // The extended configuration: leg IK for the kick's end, CoM over the stance foot.
+    // The extended configuration, in joint space: the kicking leg straight
+    // and as near horizontal as its hip allows, the sole facing the target;
+    // the stance leg keeps the CoM over the stance foot with the torso leaned
+    // back. The torso is higher than the Nao's hip: only a horizontal leg
+    // brings the foot up to it.
     WholeBodyGoal g;
     g.stance = stance;
     g.X_WStance = X_WStance;
-    g.X_WSwing = X_WExtended;
     g.com_xy_W = over_stance;
     g.R_WTorso = R_lean;
-    g.swing_orientation_weight = kAirborneSoleWeight;
-    // Far from the chamber: walk the goal there in small steps (continuation),
-    // so that the damped iteration does not stall against a joint limit.
-    WholeBodyIkResult extended;
-    extended.q = b.q();
-    for (int k = 1; k <= kContinuationSteps; ++k) {
-      const double s = static_cast<double>(k) / kContinuationSteps;
-      WholeBodyGoal partial = g;
-      partial.X_WSwing.translation() =
-          X_WChamber.translation() + s * (X_WExtended.translation() - X_WChamber.translation());
-      partial.X_WSwing.linear() = Eigen::Quaterniond(X_WChamber.linear())
-                                      .slerp(s, Eigen::Quaterniond(X_WExtended.linear()))
-                                      .toRotationMatrix();
-      // The foot pitches up towards the goal as far as the leg's limits let it.
-      partial.swing_orientation_weight = kAirborneSoleWeight;
-      extended = SolveWholeBody(model, partial, extended.q);
+    g.hold_swing_leg = true;
+    Eigen::VectorXd q_extended = b.q();
+    const robots::Limb& leg = model.limb(LegOf(def.kicking));
+    for (int d : leg.dofs) {
+      const robots::Joint& j = model.dof_joint(d);
+      if (j.name.find("HipPitch") != std::string::npos) q_extended[d] = j.lower_rad + kLimitClearance_rad;
+      if (j.name.find("KneePitch") != std::string::npos) q_extended[d] = std::max(j.lower_rad, 0.0) + kLimitClearance_rad;
+      if (j.name.find("AnklePitch") != std::string::npos) q_extended[d] = def.extended_ankle_rad;
     }
+    WholeBodyIkResult extended = SolveWholeBody(model, g, q_extended);
     if (!extended.converged && extended.residual > 1e-4) {
       plan.status = StepStatus::kIkFailed;
-      plan.message = "the kick cannot reach the target: leg IK at the extended pose left " +
-                     extended.Describe() + " (move closer, or lower the kick)";
+      plan.message = "the stance leg cannot balance the extended kick: " + extended.Describe();
       return plan;
     }
-    (void)extended;
+    robots::Kinematics kin_ext;
+    robots::ForwardKinematics(model, extended.X_WB, extended.q, &kin_ext);
+    X_WExtended = kin_ext.X_WL[At(leg.tip_link)];
+    plan.sole_goal_W = X_WExtended.translation();
+    const double short_by = (face_W - X_WExtended.translation()).dot(forward);
+    if (short_by > -def.min_penetration_m) {
+      plan.status = StepStatus::kIkFailed;
+      plan.message = "the kick cannot reach the target: the extended sole stops " + std::to_string(short_by) +
+                     " m short of its face (move the robots closer)";
+      return plan;
+    }
     const Eigen::VectorXd q_chamber = b.q();
+    // Cock the leg: thigh up to the same hip angle, knee folded, so that the
+    // strike only unfolds the knee and the foot rises in front of the knee
+    // (swept up from below it would meet the opponent's shins first).
+    Eigen::VectorXd q_cocked = q_extended;
+    for (int d : leg.dofs) {
+      const robots::Joint& j = model.dof_joint(d);
+      if (j.name.find("KneePitch") != std::string::npos) q_cocked[d] = std::min(def.cocked_knee_rad, j.upper_rad - kLimitClearance_rad);
+      if (j.name.find("AnklePitch") != std::string::npos) q_cocked[d] = def.cocked_ankle_rad;
+    }
+    b.BlendJoints(leg.dofs, q_cocked);
+    if (!b.Phase(def.cock_s, [&](double, WholeBodyGoal* h) { *h = g; }, true)) {
+      plan.status = b.status();
+      plan.message = b.message();
+      return plan;
+    }
+    const Eigen::VectorXd q_cocked_solved = b.q();
     plan.extend_start_s = b.time_s();
     // The strike: a joint-space move from the chamber to the extended pose,
     // timed by the curve and held to the servo limit. The chamber is high
@@ -592,7 +623,8 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
                      def.extend_duration_scale);
     plan.extend_end_s = b.time_s();
     ok = ok && b.Phase(def.hold_s, [&](double, WholeBodyGoal* h) { *h = g; }, true) &&
-         b.JointMove(q_chamber, Curve(CurveType::kA), true, X_WChamber) &&
+         b.JointMove(q_cocked_solved, Curve(CurveType::kA), true, X_WChamber, 2.0) &&
+         b.JointMove(q_chamber, Curve(CurveType::kA), true, X_WChamber, 2.0) &&
          b.Phase(def.lower_s, [&](double s, WholeBodyGoal* h) {
            // Airborne until the last tick, which must land flat.
            h->swing_orientation_weight = s < 1.0 ? kAirborneSoleWeight : 1.0;
@@ -602,7 +634,7 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
            const Eigen::AngleAxisd lean(R_torso * R_lean.transpose());
            h->R_WTorso = Eigen::AngleAxisd(Smooth(s) * lean.angle(), lean.axis()).toRotationMatrix() * R_lean;
          }, true) &&
-         (b.BlendUpperBody(arm_dofs, q0), true) &&
+         (b.BlendJoints(arm_dofs, q0), true) &&
          b.Phase(def.unshift_s, [&](double s, WholeBodyGoal* h) {
            h->X_WSwing = X_WSwing0;
            h->com_xy_W = over_stance + Smooth(s) * (com0 - over_stance);

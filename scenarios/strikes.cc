@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "naobox/planner/punch.h"
+#include "naobox/planner/whole_body.h"
+#include "naobox/robots/summary.h"
 
 namespace naobox::scenarios {
 namespace {
@@ -15,6 +18,25 @@ bool InLimb(const robots::RobotModel& model, robots::LimbId id, int link) {
 
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
+
+// Ticks from a punch's start to the sample nearest its first-contact
+// configuration (the last raw waypoint), in the limb's dofs.
+double TicksToContact(const planner::PunchPlan& plan) {
+  const Eigen::VectorXd& contact = plan.raw_waypoints.back();
+  size_t best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < plan.samples.size(); ++k) {
+    double d = 0.0;
+    for (size_t i = 0; i < plan.dofs.size(); ++i) {
+      d = std::max(d, std::abs(plan.samples[k][static_cast<Eigen::Index>(i)] - contact[plan.dofs[i]]));
+    }
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  return static_cast<double>(best);
+}
 
 }  // namespace
 
@@ -32,6 +54,135 @@ planner::PunchPlan PlanPunchAction(const Action& action, const arena::Arena& are
   const arena::RobotState& them = arena.state(1 - r);
   planner::OpponentGeometry opponent{&arena.model(1 - r), them.X_WB, them.q};
   return planner::PlanPunch(arena.model(r), me.X_WB, me.q, opponent, request);
+}
+
+// The step (legs) and the punch (arm) as two trajectories, timed so that the
+// fist arrives in the middle of the weight transfer, when the body moves
+// forward fastest.
+void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, StrikeRecord* record) {
+  const int r = action.robot;
+  const StepStrikeAction& ss = action.step_strike;
+  const robots::RobotModel& model = arena->model(r);
+  const arena::RobotState& me = arena->state(r);
+  const double tick = arena->def().servo.tick_s;
+  robots::LimbId limb = robots::LimbId::kRArm;
+  robots::ParseLimbName(ss.limb, &limb);
+  // lead 'opposite': the right hand punches as the left foot steps (a cross).
+  const bool right_hand = limb == robots::LimbId::kRArm;
+  planner::StepDef step;
+  step.stepping = (ss.lead == "same") == right_hand ? planner::Side::kRight : planner::Side::kLeft;
+  step.step_m = ss.step_m;
+  step.tick_s = tick;
+  step.max_step_deg = arena->def().servo.max_step_deg;
+  const planner::StepPlan step_plan = planner::PlanStep(model, me.X_WB, me.q, step);
+  if (step_plan.status != planner::StepStatus::kOk) {
+    record->plan_status = planner::StepStatusName(step_plan.status);
+    record->note = step_plan.message;
+    return;
+  }
+
+  // Plan the punch from where the body will be when the punch starts; find
+  // that start by walking back from the transfer's middle by the punch's own
+  // time to contact (two passes: the body's pose depends on the start).
+  planner::PunchRequest request;
+  request.limb = limb;
+  planner::ParseTarget(ss.target, &request.target);
+  planner::ParsePlanner(ss.planner, &request.planner);
+  planner::ParseTiming(ss.timing, &request.timing);
+  request.tick_s = tick;
+  request.max_step_deg = arena->def().servo.max_step_deg;
+  const arena::RobotState& them = arena->state(1 - r);
+  const planner::OpponentGeometry opponent{&arena->model(1 - r), them.X_WB, them.q};
+  const double t_contact = 0.5 * (step_plan.transfer_start_s + step_plan.transfer_end_s);
+  size_t k_punch = static_cast<size_t>(std::lround(step_plan.transfer_start_s / tick));
+  planner::PunchPlan punch;
+  for (int pass = 0; pass < 2; ++pass) {
+    k_punch = std::min(k_punch, step_plan.samples.size() - 1);
+    Eigen::VectorXd q = step_plan.samples[k_punch];
+    for (int d : model.limb(limb).dofs) q[d] = me.q[d];
+    punch = planner::PlanPunch(model, step_plan.X_WB[k_punch], q, opponent, request);
+    if (!punch.ok()) break;
+    const double to_contact = TicksToContact(punch) * tick;
+    k_punch = static_cast<size_t>(std::max(0L, std::lround((t_contact - to_contact) / tick)));
+  }
+  record->plan_status = std::string(planner::PlanStatusName(punch.status));
+  record->waypoints = static_cast<int>(punch.raw_waypoints.size());
+  record->feature_waypoints = static_cast<int>(punch.feature_waypoints.size());
+  record->attack_direction_W = punch.attack_direction_W;
+  record->note = punch.message;
+  if (!punch.ok()) return;
+
+  const double t0 = NextTick(arena->time_s(), tick);
+  arena::JointTrajectory legs;
+  legs.t_start_s = t0;
+  legs.tick_s = tick;
+  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+    for (int d : model.limb(leg).dofs) legs.dofs.push_back(d);
+  }
+  for (const Eigen::VectorXd& q : step_plan.samples) {
+    Eigen::VectorXd sample(static_cast<Eigen::Index>(legs.dofs.size()));
+    for (size_t i = 0; i < legs.dofs.size(); ++i) sample[static_cast<Eigen::Index>(i)] = q[legs.dofs[i]];
+    legs.samples.push_back(sample);
+  }
+  arena::JointTrajectory arm;
+  arm.t_start_s = t0 + static_cast<double>(k_punch) * tick;
+  arm.tick_s = tick;
+  arm.dofs = punch.dofs;
+  arm.samples = punch.samples;
+  record->planned = true;
+  record->t_start_s = t0;
+  record->trajectory_ticks = static_cast<int>(std::max(legs.samples.size(), k_punch + arm.samples.size()));
+  arena->CommandTrajectory(r, std::move(legs));
+  arena->CommandTrajectory(r, std::move(arm));
+}
+
+// The kick: the whole body moves (weight shift, chamber, strike, return), so
+// the plan covers every leg and arm dof.
+void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeRecord* record) {
+  const int r = action.robot;
+  const robots::RobotModel& model = arena->model(r);
+  const arena::RobotState& me = arena->state(r);
+  const arena::RobotState& them = arena->state(1 - r);
+  const robots::RobotModel& opponent = arena->model(1 - r);
+  planner::KickDef kick;
+  kick.kicking = action.kick.limb == "LLeg" ? planner::Side::kLeft : planner::Side::kRight;
+  kick.fast_end = action.kick.timing != "none";
+  kick.tick_s = arena->def().servo.tick_s;
+  kick.max_step_deg = arena->def().servo.max_step_deg;
+  // The target's near face: its collision shapes' closest extent along the
+  // attacker's forward direction.
+  planner::Target target = planner::Target::kTorso;
+  planner::ParseTarget(action.kick.target, &target);
+  const int target_link = planner::TargetLink(opponent, target);
+  Eigen::Vector3d forward = me.X_WB.linear().col(0);
+  forward.z() = 0;
+  forward.normalize();
+  double near = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d face = them.kin.X_WL[static_cast<size_t>(target_link)].translation();
+  for (const robots::Shape& shape : opponent.link(target_link).collisions) {
+    const robots::Aabb box = robots::ShapeBounds(shape, them.kin.X_WL[static_cast<size_t>(target_link)] * shape.X_LS);
+    // The face is where the box meets the attacker's forward ray.
+    const double along = forward.x() >= 0 ? box.min.x() * forward.x() : box.max.x() * forward.x();
+    if (along < near) {
+      near = along;
+      face = 0.5 * (box.min + box.max);
+      face.x() = forward.x() >= 0 ? box.min.x() : box.max.x();
+    }
+  }
+  const planner::KickPlan plan = planner::PlanKick(model, me.X_WB, me.q, face, kick);
+  record->plan_status = planner::StepStatusName(plan.status);
+  record->note = plan.message;
+  record->attack_direction_W = plan.attack_direction_W;
+  if (plan.status != planner::StepStatus::kOk) return;
+  arena::JointTrajectory trajectory;
+  trajectory.t_start_s = NextTick(arena->time_s(), kick.tick_s);
+  trajectory.tick_s = kick.tick_s;
+  for (int d = 0; d < model.num_dofs(); ++d) trajectory.dofs.push_back(d);
+  trajectory.samples = plan.samples;
+  record->planned = true;
+  record->t_start_s = trajectory.t_start_s;
+  record->trajectory_ticks = static_cast<int>(plan.samples.size());
+  arena->CommandTrajectory(r, std::move(trajectory));
 }
 
 void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
@@ -71,14 +222,14 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
       record.target = action.step_strike.target;
       record.planner = action.step_strike.planner;
       record.timing = action.step_strike.timing;
-      record.note = "step_strike is not available in this build";
+      StartStepStrike(action, arena, &record);
       break;
     case Action::Kind::kKick:
       record.kind = "kick";
       record.limb = action.kick.limb;
       record.target = action.kick.target;
       record.timing = action.kick.timing;
-      record.note = "kick is not available in this build";
+      StartKick(action, arena, &record);
       break;
     case Action::Kind::kPose:
       return;

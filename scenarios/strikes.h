@@ -24,6 +24,9 @@ class StrikeTracker {
   const std::vector<StrikeRecord>& records() const { return records_; }
 
  private:
+  void StartStepStrike(const Action& action, arena::Arena* arena, StrikeRecord* record);
+  void StartKick(const Action& action, arena::Arena* arena, StrikeRecord* record);
+
   std::vector<StrikeRecord> records_;
   size_t hits_seen_ = 0;
 };

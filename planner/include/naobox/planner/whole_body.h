@@ -50,6 +50,10 @@ struct WholeBodyGoal {
   // below 1 it only pulls (a foot in the air may tilt where the leg's limits
   // ask), and it no longer counts in the residual.
   double swing_orientation_weight = 1.0;
+  // true: the swing leg keeps its joint angles (and HipYawPitch, shared by
+  // both hips, stays put); only the stance leg moves, for the CoM and the
+  // torso attitude. The swing sole goal is ignored.
+  bool hold_swing_leg = false;
 };
 
 struct WholeBodyIkOptions {
@@ -125,8 +129,8 @@ struct KickDef {
   Side kicking = Side::kRight;
   double shift_s = 0.8;      // CoM over the stance foot
   double chamber_s = 0.5;    // knee up: the sole lifted chamber_height_m, still flat
-  double chamber_height_m = 0.1;
-  double chamber_forward_m = 0.04;  // and moved forward this much (less ankle flexion)
+  double chamber_height_m = 0.08;
+  double chamber_forward_m = 0.03;  // and moved forward this much (less ankle flexion)
   // In the air the kicking foot follows the hips this fraction of the way
   // towards the stance side (held where it stood, the leg would need more hip
   // and ankle roll than the Nao has; all the way, it would rub the stance leg).
@@ -142,12 +146,15 @@ struct KickDef {
   double retract_s = 0.5;    // back to the chamber
   double lower_s = 0.5;      // sole back on the floor where it was
   double unshift_s = 0.8;    // CoM back between the feet
-  // Where the sole goes: `reach_m` beyond the target's near face along the
-  // attack direction (hit through it), at `height_m` above the floor, pitched
-  // up by sole_pitch_rad (pi/2: the sole faces the target).
-  double reach_m = 0.02;
-  double height_m = 0.17;
-  double sole_pitch_rad = 1.5;
+  // Then the leg cocks: the thigh up to the extended hip angle, knee folded.
+  double cock_s = 0.4;
+  double cocked_knee_rad = 1.9;
+  double cocked_ankle_rad = -0.6;
+  // The extended leg: hip pitched to its limit, knee straight, and this
+  // ankle angle (0: the sole square to the shin, facing the target).
+  double extended_ankle_rad = 0.0;
+  // The plan is refused unless the extended sole passes the target's face by this.
+  double min_penetration_m = 0.01;
   // The torso leans back this much during the kick (rad), for reach and balance.
   double lean_back_rad = 0.12;
   double com_margin_m = 0.005;  // CoM inside the stance sole by at least this
