@@ -67,6 +67,15 @@ int main(int argc, char** argv) {
   validate->add_flag("-q,--quiet", validate_options.quiet, "print nothing but errors");
   validate->footer("Example:\n  naobox validate my_fight.yaml && naobox run my_fight.yaml");
 
+  TableCommandOptions table_options;
+  CLI::App* table = app.add_subcommand(
+      "table", "The report's Table I (straight; straight + Bezier; straight + potential field; "
+               "Bezier + potential field), measured in physics, beside the report's figures.");
+  table->add_flag("--json", table_options.json, "JSON output");
+  table->add_option("--dir", table_options.dir, "folder with the four Table I scenarios (default: the bundled scenarios/table1/)");
+  table->add_flag("-q,--quiet", table_options.quiet, "no progress lines on stderr");
+  table->footer("Example:\n  naobox table\n  naobox table --json > table1.json");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -82,5 +91,6 @@ int main(int argc, char** argv) {
     return RunRunCommand(run_options, std::cout, std::cerr);
   }
   if (validate->parsed()) return RunValidateCommand(validate_options, std::cout, std::cerr);
+  if (table->parsed()) return RunTableCommand(table_options, std::cout, std::cerr);
   return kExitBadInput;
 }

@@ -37,4 +37,11 @@ struct ValidateCommandOptions {
 };
 int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out, std::ostream& err);
 
+struct TableCommandOptions {
+  bool json = false;
+  bool quiet = false;
+  std::string dir;  // the four Table I scenarios; empty: the bundled scenarios/table1/
+};
+int RunTableCommand(const TableCommandOptions& options, std::ostream& out, std::ostream& err);
+
 }  // namespace naobox::scenarios
