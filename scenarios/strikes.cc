@@ -81,9 +81,10 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
     return;
   }
 
-  // Plan the punch from where the body will be when the punch starts; find
-  // that start by walking back from the transfer's middle by the punch's own
-  // time to contact (two passes: the body's pose depends on the start).
+  // Plan the punch from where the body will be when the fist arrives (the
+  // middle of the transfer): the body moves on while the arm strikes, and it
+  // is at contact that the path must clear the guard. The punch starts its
+  // own time to contact earlier.
   planner::PunchRequest request;
   request.limb = limb;
   planner::ParseTarget(ss.target, &request.target);
@@ -94,16 +95,16 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   const arena::RobotState& them = arena->state(1 - r);
   const planner::OpponentGeometry opponent{&arena->model(1 - r), them.X_WB, them.q};
   const double t_contact = 0.5 * (step_plan.transfer_start_s + step_plan.transfer_end_s);
-  size_t k_punch = static_cast<size_t>(std::lround(step_plan.transfer_start_s / tick));
-  planner::PunchPlan punch;
-  for (int pass = 0; pass < 2; ++pass) {
-    k_punch = std::min(k_punch, step_plan.samples.size() - 1);
-    Eigen::VectorXd q = step_plan.samples[k_punch];
-    for (int d : model.limb(limb).dofs) q[d] = me.q[d];
-    punch = planner::PlanPunch(model, step_plan.X_WB[k_punch], q, opponent, request);
-    if (!punch.ok()) break;
-    const double to_contact = TicksToContact(punch) * tick;
-    k_punch = static_cast<size_t>(std::max(0L, std::lround((t_contact - to_contact) / tick)));
+  const size_t k_contact = std::min(step_plan.samples.size() - 1,
+                                    static_cast<size_t>(std::lround(t_contact / tick)));
+  Eigen::VectorXd q_at_contact = step_plan.samples[k_contact];
+  for (int d : model.limb(limb).dofs) q_at_contact[d] = me.q[d];
+  const planner::PunchPlan punch =
+      planner::PlanPunch(model, step_plan.X_WB[k_contact], q_at_contact, opponent, request);
+  size_t k_punch = 0;
+  if (punch.ok()) {
+    const double ticks = TicksToContact(punch);
+    k_punch = static_cast<size_t>(std::max(0.0, static_cast<double>(k_contact) - ticks));
   }
   record->plan_status = std::string(planner::PlanStatusName(punch.status));
   record->waypoints = static_cast<int>(punch.raw_waypoints.size());
