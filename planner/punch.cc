@@ -142,7 +142,8 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
       request.follow_through_m < 0.0 || !(request.bezier_duration_scale > 0.0) ||
       request.feature_clearance_m < 0.0) {
     return invalid("step_m, max_iterations, tick_s, max_step_deg, feature_check_resolution_rad and "
-                   "bezier_duration_scale must be positive, follow_through_m not negative");
+                   "bezier_duration_scale must be positive, follow_through_m and feature_clearance_m "
+                   "not negative");
   }
   const robots::Limb& limb = attacker.limb(request.limb);
   if (limb.dofs.empty() || limb.tip_link < 0) {
@@ -196,8 +197,7 @@ PunchPlan PlanPunch(const robots::RobotModel& attacker, const Eigen::Isometry3d&
     }
   }
 
-  std::vector<int> scene_links = plan.limb_links;
-  CollisionScene scene(attacker, scene_links, defender, opponent.X_WB, opponent.q);
+  CollisionScene scene(attacker, plan.limb_links, defender, opponent.X_WB, opponent.q);
   scene.SetMoving(kin);
   plan.raw_waypoints.push_back(q);
   ContactState contact = Classify(scene, plan.attacking_links, plan.target_link, kTouchDistance_m);

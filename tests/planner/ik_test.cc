@@ -1,5 +1,8 @@
 #include "naobox/planner/ik.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "test_setup.h"

@@ -1,5 +1,7 @@
 #include "naobox/planner/punch.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "naobox/planner/collision.h"

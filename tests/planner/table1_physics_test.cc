@@ -2,6 +2,7 @@
 // red and blue in guard 0.275 m apart; red's right arm punches at blue's head
 // with the four motions; the arena's ledger measures the first hit. Stored
 // expectations pin the measured figures; orderings pin what they mean.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
