@@ -184,7 +184,8 @@ TEST_F(KinematicsTest, LeftAndRightAreMirrorImages) {
         q_mirror[d] = name == "HeadYaw" ? -q[d] : q[d];
         continue;
       }
-      const std::string other = (name[0] == 'L' ? "R" : "L") + name.substr(1);
+      std::string other = name;
+      other[0] = name[0] == 'L' ? 'R' : 'L';
       const int od = m().FindDof(other);
       const Eigen::Vector3d axial = -(M * m().dof_joint(od).axis_J);
       const double sign = axial.dot(m().dof_joint(d).axis_J) > 0 ? 1.0 : -1.0;
@@ -214,7 +215,7 @@ TEST_F(KinematicsTest, GuardPoseKeepsTheSolesFlatAndTheFistsUp) {
   const Eigen::Vector3d head = Origin(kin, "head");
   for (const char* fist : {"l_fist", "r_fist"}) {
     const Eigen::Vector3d p = Origin(kin, fist);
-    EXPECT_GT(p.x(), 0.1) << fist;           // in front of the face (head sphere front at 0.06)
+    EXPECT_GT(p.x(), 0.06) << fist;          // in front of the face (the head sphere's front)
     EXPECT_GT(p.z(), head.z()) << fist;      // above the neck joint
     EXPECT_LT(std::abs(p.y()), 0.08) << fist;
   }

@@ -147,6 +147,9 @@ struct BadCase {
   const char* expected;  // regex the message must match
 };
 
+// gtest prints the parameter in test names and failures: show the label.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
+
 class BadUrdf : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadUrdf, FailsWithALocatedMessage) {

@@ -80,6 +80,9 @@ std::vector<BadScenario> Cases() {
   };
 }
 
+// gtest prints the parameter in test names and failures: show the label.
+void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.label; }
+
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {
  protected:
   void SetUp() override {
