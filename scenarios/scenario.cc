@@ -46,6 +46,14 @@ std::string Join(const std::vector<std::string>& names) {
 
 // " (did you mean 'x'?)" when a name is close to one of `allowed`.
 std::string Suggestion(std::string_view got, const std::vector<std::string>& allowed) {
+  // A name the user started typing ("potential" for "potential_field").
+  if (got.size() >= 3) {
+    for (const auto& name : allowed) {
+      if (name.size() > got.size() && name.compare(0, got.size(), got) == 0) {
+        return " (did you mean '" + name + "'?)";
+      }
+    }
+  }
   std::string best;
   size_t best_distance = std::max<size_t>(2, got.size() / 3) + 1;
   for (const auto& name : allowed) {
