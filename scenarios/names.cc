@@ -15,24 +15,9 @@ const std::vector<std::string>& KickLimbNames() {
   return names;
 }
 
-const std::vector<std::string>& TargetNames() {
-  static const std::vector<std::string> names{std::string(planner::TargetName(planner::Target::kHead)),
-                                              std::string(planner::TargetName(planner::Target::kTorso))};
-  return names;
-}
-
-const std::vector<std::string>& PlannerNames() {
-  static const std::vector<std::string> names{
-      std::string(planner::PathPlannerName(planner::PathPlanner::kStraight)),
-      std::string(planner::PathPlannerName(planner::PathPlanner::kPotentialField))};
-  return names;
-}
-
-const std::vector<std::string>& TimingNames() {
-  static const std::vector<std::string> names{std::string(planner::TimingName(planner::Timing::kNone)),
-                                              std::string(planner::TimingName(planner::Timing::kBezier))};
-  return names;
-}
+const std::vector<std::string>& TargetNames() { return planner::TargetNames(); }
+const std::vector<std::string>& PlannerNames() { return planner::PlannerNames(); }
+const std::vector<std::string>& TimingNames() { return planner::TimingNames(); }
 
 const std::vector<std::string>& CameraNames() {
   static const std::vector<std::string> names = [] {
