@@ -50,6 +50,12 @@ char32_t NextCodePoint(std::string_view text, std::size_t* pos) {
   return code;
 }
 
+// The marker's linear colour as the shader shows it.
+std::uint8_t ToSrgb8(float linear) {
+  return static_cast<std::uint8_t>(
+      std::lround(255.0 * std::pow(std::clamp(static_cast<double>(linear), 0.0, 1.0), 1.0 / 2.2)));
+}
+
 void FillBlock(int x, int y, int size, Rgb color, Image* image) {
   const int x0 = std::max(x, 0), x1 = std::min(x + size, image->width);
   const int y0 = std::max(y, 0), y1 = std::min(y + size, image->height);
@@ -150,9 +156,7 @@ void DrawOverlay(const Scene& scene, const Eigen::Matrix4d& clip_from_world, Ima
     // Projected radius: clip y scale is f / w, image half-height per unit.
     const double radius_px =
         marker.radius_m * clip_from_world(1, 1) / p_C.w() * 0.5 * image->height;
-    const Rgb color{static_cast<std::uint8_t>(std::clamp(marker.color.r, 0.0f, 1.0f) * 255.0f),
-                    static_cast<std::uint8_t>(std::clamp(marker.color.g, 0.0f, 1.0f) * 255.0f),
-                    static_cast<std::uint8_t>(std::clamp(marker.color.b, 0.0f, 1.0f) * 255.0f)};
+    const Rgb color{ToSrgb8(marker.color.r), ToSrgb8(marker.color.g), ToSrgb8(marker.color.b)};
     const int width = TextWidth(marker.label, scale);
     int x = static_cast<int>(std::lround(x_px + std::abs(radius_px))) + 4 * scale;
     int y = static_cast<int>(std::lround(y_px)) - line_height;

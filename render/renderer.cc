@@ -26,9 +26,20 @@ namespace {
 using internal::GlFunctions;
 using internal::MeshData;
 
-constexpr int kSphereSlices = 20;
-constexpr int kSphereStacks = 12;
-constexpr int kCylinderSegments = 20;
+constexpr double kPi = 3.14159265358979323846;
+
+// Round shapes come in levels of detail: llvmpipe's cost grows with triangle
+// count (setup and binning), so each sphere or cylinder gets the fewest
+// segments whose polygon stays within kSagittaTolerancePx of the true outline.
+constexpr int kLods = 4;
+constexpr std::array<int, kLods> kRoundSegments = {6, 10, 16, 28};
+constexpr double kSagittaTolerancePx = 0.5;
+// Mesh slots: the box, then the sphere and the cylinder at each level.
+constexpr int kBoxSlot = 0;
+constexpr int kMeshSlots = 1 + 2 * kLods;
+constexpr int SphereSlot(int lod) { return 1 + lod; }
+constexpr int CylinderSlot(int lod) { return 1 + kLods + lod; }
+
 // Smallest scale along any axis (m): keeps the normal correction finite for
 // flat or degenerate primitives.
 constexpr double kMinScaleM = 1e-5;
@@ -48,43 +59,53 @@ constexpr Color kRopeColor{0.85f, 0.85f, 0.82f, 1.0f};
 constexpr std::array<float, 4> kClearColorSrgb = {0.16f, 0.17f, 0.20f, 1.0f};
 constexpr std::array<float, 4> kShadowColor = {0.0f, 0.0f, 0.0f, 0.45f};
 
+// Lighting runs per vertex (Gouraud): on llvmpipe the per-fragment version
+// (normalize, diffuse, pow for sRGB) was the largest cost of a frame, 6.9 ms
+// against 3.5 ms single-threaded at 640x480, and looks the same at these sizes.
 constexpr const char* kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 i_model;        // world from unit mesh, scale included
 layout(location = 6) in vec3 i_inv_scale2;   // 1 / scale^2 per axis, for the normals
-layout(location = 7) in vec4 i_color;
+layout(location = 7) in vec4 i_color;        // linear RGB
 uniform mat4 u_clip_from_world;
-uniform mat4 u_flatten;  // projects onto the floor along the light for shadows; else identity
-out vec3 v_normal_W;
-out vec4 v_color;
+uniform vec3 u_to_light_W;  // unit vector towards the directional light
+uniform int u_emissive;     // 1 for markers: bright whatever the light
+out vec3 v_color_srgb;
 void main() {
-  gl_Position = u_clip_from_world * (u_flatten * (i_model * vec4(a_position, 1.0)));
+  gl_Position = u_clip_from_world * (i_model * vec4(a_position, 1.0));
   // mat3(model) = R S, so R S (n / s^2) = R (n / s): the inverse-transpose normal.
-  v_normal_W = mat3(i_model) * (a_normal * i_inv_scale2);
-  v_color = i_color;
+  vec3 n = normalize(mat3(i_model) * (a_normal * i_inv_scale2));
+  float diffuse = max(dot(n, u_to_light_W), 0.0);
+  // Ambient rises a little towards the sky so that faces away from the light keep their shape.
+  float ambient = 0.26 + 0.08 * n.z;
+  vec3 linear = i_color.rgb * (u_emissive == 1 ? 0.8 + 0.35 * diffuse : ambient + 0.78 * diffuse);
+  v_color_srgb = pow(clamp(linear, 0.0, 1.0), vec3(1.0 / 2.2));
 }
 )";
 
 constexpr const char* kFragmentShader = R"(#version 450 core
-in vec3 v_normal_W;
-in vec4 v_color;
-uniform int u_mode;           // 0 lit, 1 shadow, 2 emissive marker
-uniform vec3 u_to_light_W;    // unit vector towards the directional light
+in vec3 v_color_srgb;
+out vec4 o_color;
+void main() { o_color = vec4(v_color_srgb, 1.0); }
+)";
+
+// Shadows need positions only: a separate program keeps llvmpipe from
+// interpolating unused normals and colours over the flattened triangles.
+constexpr const char* kShadowVertexShader = R"(#version 450 core
+layout(location = 0) in vec3 a_position;
+layout(location = 2) in mat4 i_model;
+uniform mat4 u_clip_from_world;
+uniform mat4 u_flatten;  // projects onto the floor along the light
+void main() {
+  gl_Position = u_clip_from_world * (u_flatten * (i_model * vec4(a_position, 1.0)));
+}
+)";
+
+constexpr const char* kShadowFragmentShader = R"(#version 450 core
 uniform vec4 u_shadow_color;
 out vec4 o_color;
-void main() {
-  if (u_mode == 1) {
-    o_color = u_shadow_color;
-    return;
-  }
-  vec3 n = normalize(v_normal_W);
-  float diffuse = max(dot(n, u_to_light_W), 0.0);
-  // Ambient rises a little towards the sky so that faces away from the light keep their shape.
-  float ambient = 0.26 + 0.08 * n.z;
-  vec3 linear = v_color.rgb * (u_mode == 2 ? 0.8 + 0.35 * diffuse : ambient + 0.78 * diffuse);
-  o_color = vec4(pow(clamp(linear, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);  // to sRGB
-}
+void main() { o_color = u_shadow_color; }
 )";
 
 // Per-instance attributes, laid out as the vertex shader reads them.
@@ -95,13 +116,36 @@ struct Instance {
 };
 static_assert(sizeof(Instance) == 23 * sizeof(float));
 
-enum MeshKind { kBoxMesh = 0, kSphereMesh = 1, kCylinderMesh = 2, kMeshKinds = 3 };
+// Instances to draw, one list per mesh slot.
+using Runs = std::array<std::vector<Instance>, kMeshSlots>;
 
-// A run of instances of one mesh in the instance buffer.
+// A run of instances of one mesh slot in the instance buffer.
 struct Batch {
-  MeshKind mesh = kBoxMesh;
+  int slot = kBoxSlot;
   GLuint first = 0;
   GLsizei count = 0;
+};
+
+// Picks the level of detail for a round shape of a radius at a world point.
+class LodChooser {
+ public:
+  LodChooser(const Eigen::Matrix4d& view_from_world, double focal_px)
+      : view_from_world_(view_from_world), focal_px_(focal_px) {}
+
+  int operator()(const Eigen::Vector3d& p_W, double radius_m) const {
+    const double depth = -(view_from_world_ * p_W.homogeneous()).z();
+    const double radius_px = std::abs(radius_m) * focal_px_ / std::max(depth, 0.05);
+    for (int lod = 0; lod < kLods; ++lod) {
+      const double sagitta_px =
+          radius_px * (1.0 - std::cos(kPi / kRoundSegments[static_cast<std::size_t>(lod)]));
+      if (sagitta_px <= kSagittaTolerancePx) return lod;
+    }
+    return kLods - 1;
+  }
+
+ private:
+  Eigen::Matrix4d view_from_world_;
+  double focal_px_;
 };
 
 Instance MakeInstance(const Eigen::Isometry3d& X_WP, const Eigen::Vector3d& scale,
@@ -136,7 +180,8 @@ Eigen::Isometry3d Segment(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W
 }
 
 // The ring: outer floor, mat with border, corner posts and ropes.
-void AddRing(const Ring& ring, std::vector<Instance>* boxes, std::vector<Instance>* cylinders) {
+void AddRing(const Ring& ring, const LodChooser& lod, Runs* runs) {
+  std::vector<Instance>* boxes = &(*runs)[kBoxSlot];
   const double cx = ring.center_W.x(), cy = ring.center_W.y();
   const double h = std::max(ring.half_size_m, 0.05);
   const double b = std::clamp(ring.border_m, 0.0, 0.5 * h);
@@ -163,9 +208,9 @@ void AddRing(const Ring& ring, std::vector<Instance>* boxes, std::vector<Instanc
       Eigen::Vector2d(cx - c, cy - c), Eigen::Vector2d(cx + c, cy - c),
       Eigen::Vector2d(cx + c, cy + c), Eigen::Vector2d(cx - c, cy + c)};
   for (const Eigen::Vector2d& corner : corners) {
-    cylinders->push_back(MakeInstance(Translation(corner.x(), corner.y(), 0.5 * post_height),
-                                      Eigen::Vector3d(kPostRadiusM, kPostRadiusM, post_height),
-                                      kPostColor));
+    const Eigen::Isometry3d X = Translation(corner.x(), corner.y(), 0.5 * post_height);
+    (*runs)[CylinderSlot(lod(X.translation(), kPostRadiusM))].push_back(
+        MakeInstance(X, Eigen::Vector3d(kPostRadiusM, kPostRadiusM, post_height), kPostColor));
   }
   const int ropes = std::clamp(ring.rope_count, 0, 16);
   for (int r = 0; r < ropes; ++r) {
@@ -174,9 +219,12 @@ void AddRing(const Ring& ring, std::vector<Instance>* boxes, std::vector<Instanc
     for (std::size_t k = 0; k < corners.size(); ++k) {
       const Eigen::Vector2d& a = corners[k];
       const Eigen::Vector2d& e = corners[(k + 1) % corners.size()];
-      Eigen::Isometry3d X =
+      const Eigen::Isometry3d X =
           Segment(Eigen::Vector3d(a.x(), a.y(), z), Eigen::Vector3d(e.x(), e.y(), z));
-      cylinders->push_back(
+      // A rope is long: choose its detail at the nearer end.
+      const Eigen::Vector3d a_W(a.x(), a.y(), z), e_W(e.x(), e.y(), z);
+      const int detail = std::max(lod(a_W, kRopeRadiusM), lod(e_W, kRopeRadiusM));
+      (*runs)[CylinderSlot(detail)].push_back(
           MakeInstance(X, Eigen::Vector3d(kRopeRadiusM, kRopeRadiusM, (e - a).norm()), kRopeColor));
     }
   }
@@ -222,6 +270,24 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
   return std::chrono::duration<double>(b - a).count();
 }
 
+int SlotFor(const Primitive& primitive, const LodChooser& lod) {
+  switch (primitive.type) {
+    case PrimitiveType::kBox:
+      return kBoxSlot;
+    case PrimitiveType::kSphere:
+      return SphereSlot(lod(primitive.X_WP.translation(), primitive.radius_m));
+    case PrimitiveType::kCylinder:
+      return CylinderSlot(lod(primitive.X_WP.translation(), primitive.radius_m));
+  }
+  return kBoxSlot;
+}
+
+// The coarsest mesh of a slot's shape: shadows are flat and half transparent.
+int ShadowSlot(int slot) {
+  if (slot == kBoxSlot) return kBoxSlot;
+  return slot < CylinderSlot(0) ? SphereSlot(0) : CylinderSlot(0);
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -230,20 +296,22 @@ struct Renderer::Impl {
   GlFunctions gl;
   std::string version;
   // OSMesa's colour buffer, bound once: every OSMesaMakeCurrent re-creates the
-  // framebuffer's textures (measured: ~20 ms of page faults per 640x480 frame),
-  // so frames are copied out of here instead of binding the caller's image.
+  // framebuffer's textures, so frames are copied out of here instead of
+  // binding the caller's image.
   std::vector<std::uint8_t> framebuffer;
 
-  GLuint program = 0;
-  GLint u_clip_from_world = -1, u_flatten = -1, u_mode = -1, u_to_light = -1, u_shadow_color = -1;
-  std::array<GLuint, kMeshKinds> vaos{};
-  std::array<GLuint, kMeshKinds> vertex_buffers{};
-  std::array<GLuint, kMeshKinds> index_buffers{};
-  std::array<GLsizei, kMeshKinds> index_counts{};
+  GLuint program = 0, shadow_program = 0;
+  GLint u_clip_from_world = -1, u_emissive = -1, u_to_light = -1;
+  GLint u_shadow_clip_from_world = -1, u_flatten = -1, u_shadow_color = -1;
+  std::array<GLuint, kMeshSlots> vaos{};
+  std::array<GLuint, kMeshSlots> vertex_buffers{};
+  std::array<GLuint, kMeshSlots> index_buffers{};
+  std::array<GLsizei, kMeshSlots> index_counts{};
   GLuint instance_buffer = 0;
-  GLsizeiptr instance_capacity = 0;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
 
+  // Reused between frames so that a frame allocates nothing once warm.
+  Runs cast_runs, ring_runs, marker_runs;
   std::vector<Instance> instances;
   RenderTiming timing;
 
@@ -254,8 +322,9 @@ struct Renderer::Impl {
   void Destroy();
   void MakeCurrent();
   GLuint Compile(GLenum type, const char* source);
-  void UploadMesh(MeshKind kind, const MeshData& mesh);
-  void Draw(const Batch& batch);
+  GLuint Link(const char* vertex_source, const char* fragment_source);
+  void UploadMesh(int slot, const MeshData& mesh);
+  void Draw(const Batch& batch, int slot);
   void RenderFrame(const Scene& scene, const CameraView& camera, Image* image);
 };
 
@@ -285,8 +354,29 @@ GLuint Renderer::Impl::Compile(GLenum type, const char* source) {
   return shader;
 }
 
-void Renderer::Impl::UploadMesh(MeshKind kind, const MeshData& mesh) {
-  const auto k = static_cast<std::size_t>(kind);
+GLuint Renderer::Impl::Link(const char* vertex_source, const char* fragment_source) {
+  const GLuint vs = Compile(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER, fragment_source);
+  const GLuint linked_program = gl.CreateProgram();
+  gl.AttachShader(linked_program, vs);
+  gl.AttachShader(linked_program, fs);
+  gl.LinkProgram(linked_program);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint linked = GL_FALSE;
+  gl.GetProgramiv(linked_program, GL_LINK_STATUS, &linked);
+  if (linked != GL_TRUE) {
+    std::string log(4096, '\0');
+    GLsizei length = 0;
+    gl.GetProgramInfoLog(linked_program, static_cast<GLsizei>(log.size()), &length, log.data());
+    log.resize(static_cast<std::size_t>(std::max(length, 0)));
+    throw std::runtime_error("OSMesa renderer: shader program does not link: " + log);
+  }
+  return linked_program;
+}
+
+void Renderer::Impl::UploadMesh(int slot, const MeshData& mesh) {
+  const auto k = static_cast<std::size_t>(slot);
   gl.GenVertexArrays(1, &vaos[k]);
   gl.GenBuffers(1, &vertex_buffers[k]);
   gl.GenBuffers(1, &index_buffers[k]);
@@ -325,11 +415,11 @@ void Renderer::Impl::UploadMesh(MeshKind kind, const MeshData& mesh) {
 
 void Renderer::Impl::Create() {
 #if defined(__GLIBC__)
-  // llvmpipe mallocs its triangle bins in 64 KB blocks (~6 MB for a 640x480
-  // frame of the fixture) and frees them after every frame; with glibc's
-  // default 128 KB trim threshold the heap shrinks and every frame page-faults
-  // it back: measured 25 ms instead of ~10 ms of CPU per frame. Keeping up to
-  // 64 MB of freed heap is a process-wide but harmless setting.
+  // llvmpipe mallocs its triangle bins in 64 KB blocks (megabytes per frame)
+  // and frees them after every frame; with glibc's default 128 KB trim
+  // threshold the heap shrinks and every frame page-faults it back (measured:
+  // 25 ms instead of 11 ms of CPU per 640x480 frame). Keeping up to 64 MB of
+  // freed heap is process-wide but harmless.
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
 #endif
   const bool msaa = options.msaa_samples > 1;
@@ -365,33 +455,22 @@ void Renderer::Impl::Create() {
   }
   version = version_string;
 
-  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  program = gl.CreateProgram();
-  gl.AttachShader(program, vs);
-  gl.AttachShader(program, fs);
-  gl.LinkProgram(program);
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
-  GLint linked = GL_FALSE;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &linked);
-  if (linked != GL_TRUE) {
-    std::string log(4096, '\0');
-    GLsizei length = 0;
-    gl.GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), &length, log.data());
-    log.resize(static_cast<std::size_t>(std::max(length, 0)));
-    throw std::runtime_error("OSMesa renderer: shader program does not link: " + log);
-  }
+  program = Link(kVertexShader, kFragmentShader);
   u_clip_from_world = gl.GetUniformLocation(program, "u_clip_from_world");
-  u_flatten = gl.GetUniformLocation(program, "u_flatten");
-  u_mode = gl.GetUniformLocation(program, "u_mode");
+  u_emissive = gl.GetUniformLocation(program, "u_emissive");
   u_to_light = gl.GetUniformLocation(program, "u_to_light_W");
-  u_shadow_color = gl.GetUniformLocation(program, "u_shadow_color");
+  shadow_program = Link(kShadowVertexShader, kShadowFragmentShader);
+  u_shadow_clip_from_world = gl.GetUniformLocation(shadow_program, "u_clip_from_world");
+  u_flatten = gl.GetUniformLocation(shadow_program, "u_flatten");
+  u_shadow_color = gl.GetUniformLocation(shadow_program, "u_shadow_color");
 
   gl.GenBuffers(1, &instance_buffer);
-  UploadMesh(kBoxMesh, internal::MakeUnitBox());
-  UploadMesh(kSphereMesh, internal::MakeUnitSphere(kSphereSlices, kSphereStacks));
-  UploadMesh(kCylinderMesh, internal::MakeUnitCylinder(kCylinderSegments));
+  UploadMesh(kBoxSlot, internal::MakeUnitBox());
+  for (int lod = 0; lod < kLods; ++lod) {
+    const int segments = kRoundSegments[static_cast<std::size_t>(lod)];
+    UploadMesh(SphereSlot(lod), internal::MakeUnitSphere(segments, std::max(3, segments / 2 + 1)));
+    UploadMesh(CylinderSlot(lod), internal::MakeUnitCylinder(segments));
+  }
 
   if (msaa) {
     GLint max_samples = 0;
@@ -434,9 +513,9 @@ void Renderer::Impl::Destroy() {
   context = nullptr;
 }
 
-void Renderer::Impl::Draw(const Batch& batch) {
+void Renderer::Impl::Draw(const Batch& batch, int slot) {
   if (batch.count == 0) return;
-  const auto k = static_cast<std::size_t>(batch.mesh);
+  const auto k = static_cast<std::size_t>(slot);
   gl.BindVertexArray(vaos[k]);
   gl.DrawElementsInstancedBaseInstance(GL_TRIANGLES, index_counts[k], GL_UNSIGNED_INT, nullptr,
                                        batch.count, batch.first);
@@ -449,49 +528,49 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
   // Only after another renderer or thread used OSMesa (see `framebuffer`).
   if (OSMesaGetCurrentContext() != context) MakeCurrent();
 
-  // Instances grouped by mesh: ring boxes, primitive boxes, ring cylinders,
-  // primitive cylinders, primitive spheres, marker spheres. The primitives'
-  // runs are drawn a second time, flattened, as shadows.
-  std::vector<Instance> ring_boxes, ring_cylinders;
-  AddRing(scene.ring, &ring_boxes, &ring_cylinders);
-  std::array<std::vector<Instance>, kMeshKinds> primitive_instances;
-  for (const Primitive& primitive : scene.primitives) {
-    const MeshKind kind = primitive.type == PrimitiveType::kBox      ? kBoxMesh
-                          : primitive.type == PrimitiveType::kSphere ? kSphereMesh
-                                                                     : kCylinderMesh;
-    primitive_instances[static_cast<std::size_t>(kind)].push_back(PrimitiveInstance(primitive));
+  const double aspect = static_cast<double>(options.width) / options.height;
+  const Eigen::Matrix4d view_from_world = ViewFromWorld(camera);
+  const Eigen::Matrix4d clip_from_view = ClipFromView(camera, aspect);
+  const Eigen::Matrix4d clip_from_world = clip_from_view * view_from_world;
+  const LodChooser lod(view_from_world, 0.5 * options.height * clip_from_view(1, 1));
+
+  // Instances by mesh slot: primitives (which cast shadows), the ring, markers.
+  for (Runs* runs : {&cast_runs, &ring_runs, &marker_runs}) {
+    for (std::vector<Instance>& run : *runs) run.clear();
   }
-  std::vector<Instance> markers;
+  for (const Primitive& primitive : scene.primitives) {
+    cast_runs[static_cast<std::size_t>(SlotFor(primitive, lod))].push_back(
+        PrimitiveInstance(primitive));
+  }
+  AddRing(scene.ring, lod, &ring_runs);
   for (const Marker& marker : scene.markers) {
-    markers.push_back(MakeInstance(Translation(marker.p_W.x(), marker.p_W.y(), marker.p_W.z()),
-                                   Eigen::Vector3d::Constant(marker.radius_m), marker.color));
+    marker_runs[static_cast<std::size_t>(SphereSlot(lod(marker.p_W, marker.radius_m)))].push_back(
+        MakeInstance(Translation(marker.p_W.x(), marker.p_W.y(), marker.p_W.z()),
+                     Eigen::Vector3d::Constant(marker.radius_m), marker.color));
   }
   instances.clear();
-  const auto append = [this](MeshKind mesh, const std::vector<Instance>& run) {
-    Batch batch{mesh, static_cast<GLuint>(instances.size()), static_cast<GLsizei>(run.size())};
-    instances.insert(instances.end(), run.begin(), run.end());
-    return batch;
+  const auto append = [this](const Runs& runs) {
+    std::array<Batch, kMeshSlots> batches;
+    for (int slot = 0; slot < kMeshSlots; ++slot) {
+      const std::vector<Instance>& run = runs[static_cast<std::size_t>(slot)];
+      batches[static_cast<std::size_t>(slot)] = {slot, static_cast<GLuint>(instances.size()),
+                                                 static_cast<GLsizei>(run.size())};
+      instances.insert(instances.end(), run.begin(), run.end());
+    }
+    return batches;
   };
-  const std::array<Batch, 2> ring_batches = {append(kBoxMesh, ring_boxes),
-                                             append(kCylinderMesh, ring_cylinders)};
-  std::array<Batch, kMeshKinds> primitive_batches;
-  for (int k = 0; k < kMeshKinds; ++k) {
-    primitive_batches[static_cast<std::size_t>(k)] =
-        append(static_cast<MeshKind>(k), primitive_instances[static_cast<std::size_t>(k)]);
-  }
-  const Batch marker_batch = append(kSphereMesh, markers);
+  const std::array<Batch, kMeshSlots> cast_batches = append(cast_runs);
+  const std::array<Batch, kMeshSlots> ring_batches = append(ring_runs);
+  const std::array<Batch, kMeshSlots> marker_batches = append(marker_runs);
 
   gl.BindBuffer(GL_ARRAY_BUFFER, instance_buffer);
   const auto bytes = static_cast<GLsizeiptr>(instances.size() * sizeof(Instance));
   // Orphan and refill: lets the driver skip waiting on the previous frame.
   gl.BufferData(GL_ARRAY_BUFFER, std::max<GLsizeiptr>(bytes, 1), instances.data(), GL_STREAM_DRAW);
 
-  const double aspect = static_cast<double>(options.width) / options.height;
-  const Eigen::Matrix4d clip_from_world = ClipFromView(camera, aspect) * ViewFromWorld(camera);
   // Light from above, behind the side camera's left shoulder.
   const Eigen::Vector3d to_light_W = Eigen::Vector3d(-0.35, -0.55, 1.0).normalized();
   const std::array<float, 16> clip_f = ToFloat(clip_from_world);
-  const std::array<float, 16> identity_f = ToFloat(Eigen::Matrix4d::Identity());
   const std::array<float, 16> flatten_f = ToFloat(FlattenAlong(to_light_W, kShadowLiftM));
   const std::array<float, 3> to_light_f = {static_cast<float>(to_light_W.x()),
                                            static_cast<float>(to_light_W.y()),
@@ -503,10 +582,8 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   gl.UseProgram(program);
   gl.UniformMatrix4fv(u_clip_from_world, 1, GL_FALSE, clip_f.data());
-  gl.UniformMatrix4fv(u_flatten, 1, GL_FALSE, identity_f.data());
   gl.Uniform3fv(u_to_light, 1, to_light_f.data());
-  gl.Uniform4fv(u_shadow_color, 1, kShadowColor.data());
-  gl.Uniform1i(u_mode, 0);
+  gl.Uniform1i(u_emissive, 0);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
@@ -514,13 +591,18 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
   gl.CullFace(GL_BACK);
   gl.Disable(GL_BLEND);
   gl.Disable(GL_STENCIL_TEST);
-  for (const Batch& batch : ring_batches) Draw(batch);
-  for (const Batch& batch : primitive_batches) Draw(batch);
+  // Robots first: they hide much of the mat, which then fails the early depth test.
+  for (const Batch& batch : cast_batches) Draw(batch, batch.slot);
+  for (const Batch& batch : ring_batches) Draw(batch, batch.slot);
+  gl.Uniform1i(u_emissive, 1);
+  for (const Batch& batch : marker_batches) Draw(batch, batch.slot);
 
   if (options.shadows && !scene.primitives.empty()) {
     // Each pixel darkens once however many shadows overlap: the stencil counts.
+    gl.UseProgram(shadow_program);
+    gl.UniformMatrix4fv(u_shadow_clip_from_world, 1, GL_FALSE, clip_f.data());
     gl.UniformMatrix4fv(u_flatten, 1, GL_FALSE, flatten_f.data());
-    gl.Uniform1i(u_mode, 1);
+    gl.Uniform4fv(u_shadow_color, 1, kShadowColor.data());
     gl.Disable(GL_CULL_FACE);  // flattening flips the winding of half the faces
     gl.DepthMask(GL_FALSE);
     gl.Enable(GL_BLEND);
@@ -528,15 +610,11 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
     gl.Enable(GL_STENCIL_TEST);
     gl.StencilFunc(GL_EQUAL, 0, 0xFF);
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-    for (const Batch& batch : primitive_batches) Draw(batch);
+    for (const Batch& batch : cast_batches) Draw(batch, ShadowSlot(batch.slot));
     gl.Disable(GL_STENCIL_TEST);
     gl.Disable(GL_BLEND);
     gl.DepthMask(GL_TRUE);
-    gl.Enable(GL_CULL_FACE);
-    gl.UniformMatrix4fv(u_flatten, 1, GL_FALSE, identity_f.data());
   }
-  gl.Uniform1i(u_mode, 2);
-  Draw(marker_batch);
   gl.BindVertexArray(0);
 
   Clock::time_point t1 = t0;
@@ -545,7 +623,7 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
     t1 = Clock::now();
   }
   if (msaa_fbo != 0) {
-    // Resolve into the OSMesa framebuffer, which glFinish copies into the image.
+    // Resolve into the OSMesa framebuffer, which glFinish copies into `framebuffer`.
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     gl.BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,

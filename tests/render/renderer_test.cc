@@ -190,7 +190,30 @@ TEST(RendererOptionsTest, BadOptionsThrowWithAReason) {
   }
 }
 
-TEST(RendererOptionsTest, WithoutMsaaStillDrawsBothRobots) {
+// The default is MSAA off (for speed); 4x is the quality option. Its frames
+// are deterministic too, keep the robots where they were, and differ from the
+// aliased frame only along edges.
+TEST_F(RendererTest, MsaaFramesAreDeterministicAndSmoothEdges) {
+  RenderOptions options = renderer_->options();
+  options.msaa_samples = 4;
+  Renderer msaa(options);
+  const Scene scene = testing::MakeTwoRobotScene();
+  const Image smooth = msaa.Render(scene);
+  EXPECT_TRUE(msaa.Render(scene).pixels == smooth.pixels);
+  EXPECT_LT(ColumnCentroid(smooth, IsStronglyRed).x, 0.45 * kWidth);
+  EXPECT_GT(ColumnCentroid(smooth, IsStronglyBlue).x, 0.55 * kWidth);
+  const Image aliased = renderer_->Render(scene);
+  int differing = 0;
+  for (std::size_t i = 0; i < smooth.pixels.size(); i += 4) {
+    differing +=
+        smooth.pixels[i] != aliased.pixels[i] || smooth.pixels[i + 1] != aliased.pixels[i + 1];
+  }
+  // Edges are a few percent of the pixels; interiors are shaded identically.
+  EXPECT_GT(differing, kWidth * kHeight / 100);
+  EXPECT_LT(differing, kWidth * kHeight / 4);
+}
+
+TEST(RendererOptionsTest, WithoutShadowsStillDrawsBothRobots) {
   RenderOptions options;
   options.width = kWidth;
   options.height = kHeight;

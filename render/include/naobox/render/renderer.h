@@ -12,10 +12,11 @@ namespace naobox::render {
 struct RenderOptions {
   int width = 640;   // pixels, >= 16
   int height = 480;  // pixels, >= 16
-  // Multisample anti-aliasing samples: 0 or 1 = off, else 2, 4 or 8 (llvmpipe
-  // supports up to 8). 4x costs about 1.6 ms per 640x480 frame and still keeps
-  // the pipelined rate above 120 frames/s (docs/rendering.md).
-  int msaa_samples = 4;
+  // Multisample anti-aliasing samples: 0 or 1 = off, else 2, 4 or 8. Off by
+  // default: on llvmpipe 4x more than doubles the frame time (640x480: ~4.6 ->
+  // ~11 ms) and the pipelined rate would fall from ~140 to ~70 frames/s, below
+  // the 120 frames/s target (docs/rendering.md). Use 4 for stills and slow exports.
+  int msaa_samples = 1;
   CameraPreset camera = CameraPreset::kSide;
   bool shadows = true;  // planar shadows of the primitives on the floor
   bool overlay = true;  // time, overlay lines, marker labels and scoreboard
