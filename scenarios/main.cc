@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   using namespace naobox::scenarios;
   CLI::App app{kDescription, "naobox"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "naobox 0.1.0");
   app.footer(
       "Examples:\n"
       "  naobox run scenarios/default.yaml             # frames and report into out/default/\n"
