@@ -19,11 +19,11 @@ using robots::RobotModel;
 
 double Deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
-nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::ordered_json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::json ModelJson(const RobotModel& model) {
+nlohmann::ordered_json ModelJson(const RobotModel& model) {
   const robots::Kinematics kin = robots::ForwardKinematics(model, Eigen::VectorXd::Zero(model.num_dofs()));
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   j["name"] = model.name();
   j["source"] = model.source();
   j["total_mass_kg"] = model.total_mass_kg();
@@ -31,7 +31,7 @@ nlohmann::json ModelJson(const RobotModel& model) {
   j["num_dofs"] = model.num_dofs();
   for (LimbId id : robots::kAllLimbs) {
     const robots::Limb& limb = model.limb(id);
-    nlohmann::json l;
+    nlohmann::ordered_json l;
     l["tip"] = model.link(limb.tip_link).name;
     l["reach_m"] = robots::LimbReach(model, id);
     for (int d : limb.dofs) l["joints"].push_back(model.dof_name(d));
@@ -39,9 +39,9 @@ nlohmann::json ModelJson(const RobotModel& model) {
   }
   for (size_t i = 0; i < model.links().size(); ++i) {
     const robots::Link& link = model.links()[i];
-    nlohmann::json l;
+    nlohmann::ordered_json l;
     l["name"] = link.name;
-    l["parent"] = link.parent_link < 0 ? nlohmann::json(nullptr) : nlohmann::json(model.link(link.parent_link).name);
+    l["parent"] = link.parent_link < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(model.link(link.parent_link).name);
     l["mass_kg"] = link.mass_kg;
     l["com_m"] = Vec(link.p_LCom);
     l["zero_pose_position_m"] = Vec(kin.X_WL[i].translation());
@@ -49,7 +49,7 @@ nlohmann::json ModelJson(const RobotModel& model) {
     j["links"].push_back(l);
   }
   for (const robots::Joint& joint : model.joints()) {
-    nlohmann::json l;
+    nlohmann::ordered_json l;
     l["name"] = joint.name;
     l["type"] = joint.type == JointType::kRevolute ? "revolute" : "fixed";
     l["parent"] = model.link(joint.parent_link).name;
