@@ -2,6 +2,7 @@
 // the outputs follow the report contract; runs are bit-identical.
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,13 +67,24 @@ TEST_F(ScenarioRunTest, EveryBundledScenarioValidates) {
   }
 }
 
-TEST_F(ScenarioRunTest, EveryBundledScenarioRunsHeadless) {
+TEST_F(ScenarioRunTest, EveryBundledScenarioRunsHeadlessWithItsFrames) {
   for (const auto& f : BundledScenarios()) {
     const fs::path out = dir_ / f.stem();
-    std::string err;
-    ASSERT_EQ(Run(f, out, false, &err), kExitOk) << f << "\n" << err;
+    RunCommandOptions o;
+    o.scenario_path = f.string();
+    o.out_dir = out.string();
+    o.size = "160x120";  // small frames: the count and the files are what is checked here
+    o.quiet = true;
+    std::ostringstream so, se;
+    ASSERT_EQ(RunRunCommand(o, so, se), kExitOk) << f << "\n" << se.str();
     const Json report = Json::parse(Read(out / "report.json"));
     EXPECT_EQ(report["status"], "ok") << f;
+    const Scenario scenario = LoadScenario(f);
+    const int frames = static_cast<int>(std::floor(scenario.duration_s * scenario.output.fps + 1e-9));
+    EXPECT_EQ(report["frames"]["count"], frames) << f;
+    EXPECT_TRUE(fs::exists(out / "frames" / ("frame_" + std::string(6 - std::to_string(frames).size(), '0') +
+                                             std::to_string(frames) + ".png")))
+        << f;
     EXPECT_TRUE(report["servo"]["within_limit"].get<bool>()) << f << ": " << report["servo"].dump();
     for (const char* robot : {"red", "blue"}) {
       EXPECT_FALSE(report["robots"][robot]["fell"].get<bool>()) << f << " " << robot;
