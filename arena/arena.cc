@@ -114,7 +114,7 @@ struct Arena::Impl {
   std::string CheckBlowUp(double t) const;
   BodyRef RefOf(const btCollisionObject* object) const;
   Eigen::Vector3d VelocityAt(const BodyRef& body, const Eigen::Vector3d& p_W, bool previous) const;
-  void FillStrikerDetails(Hit* hit, const Eigen::Vector3d& n_into_struck) const;
+  HitSideMotion SideMotion(const BodyRef& side, const Eigen::Vector3d& p_W) const;
 
   static void TickCallback(btDynamicsWorld* world, btScalar) {
     static_cast<Impl*>(world->getWorldUserInfo())->RecordContacts();
@@ -357,41 +357,37 @@ Eigen::Vector3d Arena::Impl::VelocityAt(const BodyRef& body, const Eigen::Vector
   return Eigen::Vector3d::Zero();
 }
 
-void Arena::Impl::FillStrikerDetails(Hit* hit, const Eigen::Vector3d& n_into_struck) const {
-  const BodyRef& s = hit->striker;
-  hit->closing_speed_m_s =
-      (VelocityAt(s, hit->p_first_W, true) - VelocityAt(hit->struck, hit->p_first_W, true))
-          .dot(n_into_struck);
-  if (s.kind != BodyRef::Kind::kRobot) {
-    const PropState& p = props[At(s.index)].previous;
-    hit->striking_point_speed_m_s = p.v_WP.norm();
-    hit->limb_momentum_W = p.v_WP * props[At(s.index)].body->getMass();
-    hit->body_momentum_W = hit->limb_momentum_W;
-    return;
+HitSideMotion Arena::Impl::SideMotion(const BodyRef& side, const Eigen::Vector3d& p_W) const {
+  HitSideMotion m;
+  if (side.kind == BodyRef::Kind::kProp) {
+    const PropState& p = props[At(side.index)].previous;
+    m.point_speed_m_s = p.v_WP.norm();
+    m.limb_momentum_W = p.v_WP * props[At(side.index)].body->getMass();
+    m.body_momentum_W = m.limb_momentum_W;
+    return m;
   }
-  const BulletRobot& robot = robots[At(s.index)];
+  if (side.kind != BodyRef::Kind::kRobot) return m;
+  const BulletRobot& robot = robots[At(side.index)];
   const RobotState& state = robot.previous;
   std::vector<int> all(robot.model->links().size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  hit->body_momentum_W =
+  m.body_momentum_W =
       robots::LinearMomentum(*robot.model, state.kin, all, state.v_WB, state.w_WB, state.qdot);
   for (robots::LimbId id : robots::kAllLimbs) {
     const robots::Limb& limb = robot.model->limb(id);
-    // The link struck with may be a massless frame's body link; any link of
-    // the limb's subtree counts.
-    if (std::find(limb.links.begin(), limb.links.end(), s.link) == limb.links.end()) continue;
-    hit->limb = limb.name;
-    hit->striking_point_speed_m_s =
-        robots::PointVelocity(*robot.model, state.kin, limb.tip_link, Eigen::Vector3d::Zero(),
-                              state.v_WB, state.w_WB, state.qdot)
-            .norm();
-    hit->limb_momentum_W = robots::LinearMomentum(*robot.model, state.kin, limb.links, state.v_WB,
-                                                  state.w_WB, state.qdot);
-    return;
+    if (std::find(limb.links.begin(), limb.links.end(), side.link) == limb.links.end()) continue;
+    m.limb = limb.name;
+    m.point_speed_m_s = robots::PointVelocity(*robot.model, state.kin, limb.tip_link, Eigen::Vector3d::Zero(),
+                                              state.v_WB, state.w_WB, state.qdot)
+                            .norm();
+    m.limb_momentum_W = robots::LinearMomentum(*robot.model, state.kin, limb.links, state.v_WB,
+                                               state.w_WB, state.qdot);
+    return m;
   }
   // Not a limb (e.g. the torso): the contact point and the whole robot.
-  hit->striking_point_speed_m_s = VelocityAt(s, hit->p_first_W, true).norm();
-  hit->limb_momentum_W = hit->body_momentum_W;
+  m.point_speed_m_s = VelocityAt(side, p_W, true).norm();
+  m.limb_momentum_W = m.body_momentum_W;
+  return m;
 }
 
 void Arena::Impl::UpdateHits() {
@@ -436,7 +432,11 @@ void Arena::Impl::UpdateHits() {
       const bool a_strikes = a_towards_b >= b_towards_a;
       hit.striker = a_strikes ? pc.a : pc.b;
       hit.struck = a_strikes ? pc.b : pc.a;
-      FillStrikerDetails(&hit, a_strikes ? Eigen::Vector3d(-pc.n_W) : pc.n_W);
+      const Eigen::Vector3d n_into_struck = a_strikes ? Eigen::Vector3d(-pc.n_W) : pc.n_W;
+      hit.closing_speed_m_s =
+          (VelocityAt(hit.striker, pc.p_W, true) - VelocityAt(hit.struck, pc.p_W, true)).dot(n_into_struck);
+      hit.striker_motion = SideMotion(hit.striker, pc.p_W);
+      hit.struck_motion = SideMotion(hit.struck, pc.p_W);
       ledger.hits.push_back(hit);
       open = open_hits.emplace(key, ledger.hits.size() - 1).first;
     }
@@ -455,7 +455,7 @@ void Arena::Impl::UpdateHits() {
       ++it;
     }
   }
-  if (!ledger.robot_contacts.empty()) {
+  if (def.keep_contact_log && !ledger.robot_contacts.empty()) {
     ledger.log.push_back({steps, t, ledger.robot_contacts});
   }
   for (auto& robot : robots) robot.in_contact = false;
@@ -597,7 +597,12 @@ Arena::Arena(const ArenaDef& def) : impl_(std::make_unique<Impl>()) {
       robots::ForwardKinematics(*boxer.model, Eigen::Isometry3d::Identity(), boxer.q0, &k);
       return k;
     }();
-    const double lift = -robots::CollisionBounds(*boxer.model, kin).min.z();
+    const robots::Aabb bounds = robots::CollisionBounds(*boxer.model, kin);
+    if (!(bounds.min.z() <= bounds.max.z())) {
+      throw ArenaError("boxer '" + boxer.name + "': model '" + boxer.model->name() + "' (" +
+                       boxer.model->source() + ") has no collision shapes to stand on");
+    }
+    const double lift = -bounds.min.z();
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
     X_WB.translation() << (r == 0 ? 0.0 : def.distance_m), 0.0, lift;
     if (r == 1) X_WB.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix();

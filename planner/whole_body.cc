@@ -31,8 +31,12 @@ double Smooth(double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::cl
 // The legs' independent unknowns: each leg dof, with a mimic joint folded
 // into its master.
 struct LegUnknowns {
-  std::vector<int> dofs;              // one per unknown (the master for a mimic pair)
-  std::vector<std::vector<int>> moves;  // dofs each unknown moves
+  struct Move {
+    int dof;
+    double factor;  // d q[dof] = factor * d unknown (the mimic multiplier; 1 for the master)
+  };
+  std::vector<int> dofs;                 // one per unknown (the master for a mimic pair)
+  std::vector<std::vector<Move>> moves;  // dofs each unknown moves
 };
 
 LegUnknowns LegDofs(const robots::RobotModel& model) {
@@ -43,12 +47,12 @@ LegUnknowns LegDofs(const robots::RobotModel& model) {
       if (j.mimic_dof >= 0) {
         const auto it = std::find(u.dofs.begin(), u.dofs.end(), j.mimic_dof);
         if (it != u.dofs.end()) {
-          u.moves[static_cast<size_t>(it - u.dofs.begin())].push_back(d);
+          u.moves[static_cast<size_t>(it - u.dofs.begin())].push_back({d, j.mimic_multiplier});
           continue;
         }
       }
       u.dofs.push_back(d);
-      u.moves.push_back({d});
+      u.moves.push_back({{d, 1.0}});
     }
   }
   return u;
@@ -67,7 +71,7 @@ Eigen::Isometry3d TorsoFromStance(const robots::RobotModel& model, const Eigen::
 }
 
 SoleFootprint FootprintOf(const robots::RobotModel& model, Side side) {
-  // The lowest collision box of the leg's sole-carrying link, in the sole frame.
+  // The foot's collision box (the last box of the sole-carrying link), in the sole frame.
   const int sole = model.limb(LegOf(side)).tip_link;
   const robots::Link& sole_link = model.link(sole);
   const robots::Joint& fixed = model.joint(sole_link.parent_joint);
@@ -130,8 +134,8 @@ WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBod
     LegUnknowns stance_only;
     for (size_t u = 0; u < unknowns.dofs.size(); ++u) {
       bool moves_swing = false;
-      for (int d : unknowns.moves[u]) {
-        moves_swing = moves_swing || std::find(swing_dofs.begin(), swing_dofs.end(), d) != swing_dofs.end();
+      for (const auto& m : unknowns.moves[u]) {
+        moves_swing = moves_swing || std::find(swing_dofs.begin(), swing_dofs.end(), m.dof) != swing_dofs.end();
       }
       if (moves_swing) continue;
       stance_only.dofs.push_back(unknowns.dofs[u]);
@@ -196,13 +200,13 @@ WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBod
     Eigen::MatrixXd J(kRows, n);
     for (int u = 0; u < n; ++u) {
       J.col(u).setZero();
-      for (int d : unknowns.moves[At(u)]) J.col(u) += J_full.col(d);
+      for (const auto& m : unknowns.moves[At(u)]) J.col(u) += m.factor * J_full.col(m.dof);
     }
     const Eigen::MatrixXd A = J * J.transpose() + options.damping * options.damping *
                                                       Eigen::MatrixXd::Identity(kRows, kRows);
     const Eigen::VectorXd du = J.transpose() * A.ldlt().solve(e);
     for (int u = 0; u < n; ++u) {
-      for (int d : unknowns.moves[At(u)]) result.q[d] += du[u];
+      for (const auto& m : unknowns.moves[At(u)]) result.q[m.dof] += m.factor * du[u];
     }
     result.q = robots::ClampToLimits(model, result.q);
   }
@@ -286,53 +290,6 @@ class MotionBuilder {
     return true;
   }
 
-  // A Cartesian move: goal(p, &g) for path progress p in [0, 1], p following
-  // `curve` over `ticks` nominal ticks; where the curve would take a joint
-  // past the servo limit the progress is cut back to what the limit allows
-  // (bisection) and the move takes longer, as the report's sub-interpolation.
-  template <typename GoalFn>
-  bool CartesianMove(int ticks, const BezierCurve& curve, GoalFn goal, bool single_support) {
-    double p = 0.0;
-    int k = 0;
-    for (int guard = 0; p < 1.0; ++guard) {
-      if (guard > kMaxMoveTicks) return Fail(StepStatus::kTooFast, "the move needs more than " + std::to_string(kMaxMoveTicks) + " ticks");
-      const double wanted = std::max(p, std::min(1.0, curve(std::min(1.0, static_cast<double>(k + 1) / ticks))));
-      auto solve = [&](double at, WholeBodyIkResult* out) {
-        WholeBodyGoal g;
-        g.stance = stance_;
-        g.X_WStance = X_WStance_;
-        goal(at, &g);
-        *out = SolveWholeBody(*model_, g, q_);
-        return (out->converged || out->residual <= kIkAcceptance);
-      };
-      WholeBodyIkResult ik;
-      double at = wanted;
-      if (!solve(at, &ik)) return Fail(StepStatus::kIkFailed, "leg IK did not converge at t = " + std::to_string(time_s()) + " s (" + ik.Describe() + ")");
-      if ((ik.q - q_).cwiseAbs().maxCoeff() > max_step_) {
-        double lo = p, hi = wanted;
-        for (int it = 0; it < 12; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          WholeBodyIkResult trial;
-          if (solve(mid, &trial) && (trial.q - q_).cwiseAbs().maxCoeff() <= max_step_) {
-            lo = mid;
-            ik = trial;
-          } else {
-            hi = mid;
-          }
-        }
-        if (lo <= p) return Fail(StepStatus::kTooFast, "no progress within the servo limit at t = " + std::to_string(time_s()) + " s");
-        at = lo;
-      } else {
-        ++k;  // on schedule: the clock advances
-      }
-      WholeBodyGoal g;
-      goal(at, &g);
-      if (!Push(ik.q, single_support, g.X_WSwing)) return false;
-      p = at;
-    }
-    return true;
-  }
-
   // A straight joint-space move to q_goal timed by `curve`, held to the limit.
   bool JointMove(const Eigen::VectorXd& q_goal, const BezierCurve& curve, bool single_support,
                  const Eigen::Isometry3d& X_WSwing, double duration_scale = 1.0) {
@@ -358,7 +315,6 @@ class MotionBuilder {
  private:
   // Leg IK accepted at 0.1 mm / 0.1 mrad: far below what the servos track.
   static constexpr double kIkAcceptance = 1e-4;
-  static constexpr int kMaxMoveTicks = 200;
 
   bool Fail(StepStatus status, std::string message) {
     status_ = status;
@@ -421,10 +377,13 @@ Eigen::Vector2d OverFoot(const robots::RobotModel& model, Side side, const Eigen
   return (X_WS * Eigen::Vector3d(0.5 * (f.back_m + f.front_m), 0.0, 0.0)).head<2>();
 }
 
+// The torso's forward direction on the floor; zero when the torso points
+// (nearly) straight up or down, as after a fall.
 Eigen::Vector3d FloorForward(const Eigen::Isometry3d& X_WB) {
   Eigen::Vector3d forward = X_WB.linear().col(0);
   forward.z() = 0;
-  return forward.normalized();
+  constexpr double kMinHorizontal = 0.5;  // cos 60 deg: beyond that the robot is down
+  return forward.norm() < kMinHorizontal ? Eigen::Vector3d::Zero() : Eigen::Vector3d(forward.normalized());
 }
 
 }  // namespace
@@ -438,6 +397,11 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   const Eigen::Isometry3d X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
   const Eigen::Isometry3d X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(def.stepping)).tip_link)];
   const Eigen::Vector3d forward = FloorForward(X_WB);
+  if (forward.isZero()) {
+    plan.status = StepStatus::kIkFailed;
+    plan.message = "the robot is not upright: no step";
+    return plan;
+  }
   Eigen::Isometry3d X_WLanded = X_WSwing0;
   X_WLanded.translation() += def.step_m * forward;
   plan.X_WStepped = X_WLanded;
@@ -506,6 +470,11 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   const Eigen::Isometry3d X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
   const Eigen::Isometry3d X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(def.kicking)).tip_link)];
   const Eigen::Vector3d forward = FloorForward(X_WB);
+  if (forward.isZero()) {
+    plan.status = StepStatus::kIkFailed;
+    plan.message = "the robot is not upright: no kick";
+    return plan;
+  }
   plan.attack_direction_W = forward;
 
   const Eigen::Vector2d com0 = robots::CenterOfMass(model, kin0).head<2>();

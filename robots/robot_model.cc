@@ -397,12 +397,19 @@ RobotModel RobotModel::LoadString(const std::string& urdf_xml, const std::string
       err.FailJoint(j.name, "<mimic> names '" + uj->mimic->joint_name +
                                 "', which is not another revolute joint");
     }
-    if (model.dof_joint(master).mimic_dof >= 0) {
-      err.FailJoint(j.name, "<mimic> of a joint that itself mimics another");
-    }
     j.mimic_dof = master;
     j.mimic_multiplier = uj->mimic->multiplier;
     j.mimic_offset_rad = uj->mimic->offset;
+    if (!std::isfinite(j.mimic_multiplier) || !std::isfinite(j.mimic_offset_rad)) {
+      err.FailJoint(j.name, "<mimic> multiplier and offset must be finite");
+    }
+  }
+  // Second pass, once every mimic is known: no chains (a master that itself mimics).
+  for (const Joint& j : model.joints_) {
+    if (j.mimic_dof >= 0 && model.dof_joint(j.mimic_dof).mimic_dof >= 0) {
+      err.FailJoint(j.name, "<mimic> of '" + model.dof_name(j.mimic_dof) +
+                                "', which itself mimics another joint (chains are not supported)");
+    }
   }
 
   for (const LimbSpec& spec : kLimbSpecs) {

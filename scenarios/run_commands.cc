@@ -33,7 +33,7 @@ int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   RunOptions run;
   run.out_dir = options.out_dir;
   if (options.no_frames) run.frames = false;
-  if (options.fps != 0) run.fps = options.fps;
+  if (options.fps != RunCommandOptions::kUnset) run.fps = options.fps;
   if (!options.size.empty()) {
     std::smatch m;
     if (!std::regex_match(options.size, m, std::regex(R"((\d{1,5})x(\d{1,5}))"))) {
@@ -50,7 +50,8 @@ int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   run.profile = options.profile;
   (void)out;  // results go to files; messages and progress to stderr
   const RunResult result = RunScenario(scenario, run, err);
-  if (result.exit_code != 0) err << "naobox run: " << result.error << "\n";
+  if (result.exit_code == kExitBadInput) err << result.error << "\n";
+  if (result.exit_code == kExitRunFailure) err << "naobox run: " << result.error << "\n";
   return result.exit_code;
 }
 
@@ -59,6 +60,12 @@ int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out,
   if (!Load(options.scenario_path, &scenario, err)) return kExitBadInput;
   try {
     Simulation simulation(scenario);  // builds the world: catches overlapping starts
+  } catch (const ScenarioError& e) {
+    err << e.what() << "\n";  // already located
+    return kExitBadInput;
+  } catch (const robots::ModelError& e) {
+    err << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     err << options.scenario_path << ": error: " << e.what() << "\n";
     return kExitBadInput;

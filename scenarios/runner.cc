@@ -16,6 +16,7 @@
 #include "naobox/render/png_writer.h"
 #include "naobox/render/renderer.h"
 #include "naobox/robots/kinematics.h"
+#include "naobox/robots/robot_model.h"
 #include "naobox/scenarios/names.h"
 #include "naobox/scenarios/simulation.h"
 #include "scene_builder.h"
@@ -40,7 +41,9 @@ void WriteAtomically(const fs::path& path, const std::string& text) {
     out.flush();
     if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
   }
-  fs::rename(tmp, path);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot write (" + ec.message() + ")");
 }
 
 // The folder must take files: try one before any simulation starts.
@@ -143,7 +146,9 @@ class Timeseries {
     out_.flush();
     out_.close();
     if (!out_) throw std::runtime_error(partial_.string() + ": write failed");
-    fs::rename(partial_, path_);
+    std::error_code ec;
+    fs::rename(partial_, path_, ec);
+    if (ec) throw std::runtime_error(path_.string() + ": cannot write (" + ec.message() + ")");
   }
 
  private:
@@ -194,34 +199,38 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   OutputSpec out = scenario.output;
   if (options.frames) out.frames = *options.frames;
   if (options.fps) {
-    if (*options.fps < 1 || *options.fps > 240) return bad_input("--fps: must be in [1, 240]");
+    if (*options.fps < 1 || *options.fps > 240) return bad_input("naobox run: --fps: must be in [1, 240]");
     out.fps = *options.fps;
   }
   if (options.width) out.width = *options.width;
   if (options.height) out.height = *options.height;
   if (out.width < 16 || out.width > 4096 || out.height < 16 || out.height > 4096) {
-    return bad_input("--size: width and height must be in [16, 4096] pixels");
+    return bad_input("naobox run: --size: width and height must be in [16, 4096] pixels");
   }
   if (options.camera) {
     if (!render::ParseCameraPreset(*options.camera)) {
       std::string names;
       for (const auto& n : CameraNames()) names += (names.empty() ? "" : ", ") + n;
-      return bad_input("--camera: unknown camera '" + *options.camera + "' (expected one of " + names + ")");
+      return bad_input("naobox run: --camera: unknown camera '" + *options.camera + "' (expected one of " + names + ")");
     }
     out.camera = *options.camera;
   }
-  if (options.video && !out.frames) return bad_input("--video needs frames (drop --no-frames)");
+  if (options.video && !out.frames) return bad_input("naobox run: --video needs frames (drop --no-frames)");
 
   // Everything that can be wrong with the input is found before any file is written.
   std::unique_ptr<Simulation> sim;
   try {
     sim = std::make_unique<Simulation>(scenario);
+  } catch (const ScenarioError& e) {
+    return bad_input(e.what());  // already located
+  } catch (const robots::ModelError& e) {
+    return bad_input(e.what());
   } catch (const std::exception& e) {
     return bad_input(scenario.file.string() + ": error: " + e.what());
   }
 
   result.out_dir = options.out_dir.empty() ? fs::path("out") / scenario.name : options.out_dir;
-  if (const std::string why = CheckWritable(result.out_dir); !why.empty()) return bad_input(why);
+  if (const std::string why = CheckWritable(result.out_dir); !why.empty()) return bad_input("naobox run: " + why);
   RemoveStaleOutputs(result.out_dir);
 
   std::unique_ptr<render::Renderer> renderer;
@@ -289,14 +298,22 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       writer->Finish();
       encode_s += Seconds(Clock::now() - t3);
     }
-    if (timeseries) timeseries->Finish();
+    // A failed run keeps its timeseries as timeseries.csv.partial: what led
+    // to the failure, under a name that does not look complete.
+    if (timeseries && failure.empty()) timeseries->Finish();
   } catch (const std::exception& e) {
     progress.Done();
-    failure = std::string("output: ") + e.what();
+    failure = std::string("during the run: ") + e.what();
   }
 
   const std::string frames_rel = out.frames ? "frames" : "";
-  WriteAtomically(result.out_dir / "report.json", sim->ReportJson(failure, result.frames, frames_rel));
+  try {
+    WriteAtomically(result.out_dir / "report.json", sim->ReportJson(failure, result.frames, frames_rel));
+  } catch (const std::exception& e) {
+    result.exit_code = 1;
+    result.error = failure.empty() ? std::string("writing the report: ") + e.what() : failure;
+    return result;
+  }
   if (!failure.empty()) {
     result.exit_code = 1;
     result.error = failure;
@@ -304,7 +321,10 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   }
 
   if (options.video) {
-    if (!OnPath("ffmpeg")) {
+    std::error_code exists_ec;
+    if (!fs::is_directory(frames_dir, exists_ec)) {
+      log << "naobox: --video: the frames folder " << frames_dir.string() << " is gone; no video\n";
+    } else if (!OnPath("ffmpeg")) {
       log << "naobox: --video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in "
           << frames_dir.string() << "\n";
     } else if (const std::string why = MakeVideo(frames_dir, out.fps, result.out_dir / "fight.mp4"); !why.empty()) {

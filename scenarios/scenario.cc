@@ -211,7 +211,12 @@ void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& f
       r.Fail(it->first, path, "unknown joint '" + joint + "'" + Suggestion(joint, names) +
                                   " (joints of " + model.name() + ": " + Join(names) + ")");
     }
+    if (out->count(joint)) r.Fail(it->first, path, "given twice");
     const robots::Joint& j = model.dof_joint(dof);
+    if (j.mimic_dof >= 0) {
+      r.Fail(it->first, path, "follows " + model.dof_name(j.mimic_dof) +
+                                  " (one motor drives both): set " + model.dof_name(j.mimic_dof) + " instead");
+    }
     const double deg = 180.0 / std::numbers::pi;
     (*out)[joint] = r.Number(it->second, path, j.lower_rad * deg, j.upper_rad * deg, "deg");
   }
@@ -277,10 +282,20 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     if (n["use_urdf_velocity_limits"]) v.use_urdf_velocity_limits = r.Bool(n["use_urdf_velocity_limits"], "servo.use_urdf_velocity_limits");
     if (n["tracking_time_constant_s"]) v.tracking_time_constant_s = r.Number(n["tracking_time_constant_s"], "servo.tracking_time_constant_s", 0.001, 1.0, "s");
     if (n["effort_scale"]) v.effort_scale = r.Number(n["effort_scale"], "servo.effort_scale", 0.0, 10.0, "", true);
-    const double ratio = v.tick_s / s.physics.step_s;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
-      r.Fail(n["tick_s"] ? n["tick_s"] : n, "servo.tick_s",
-             "must be a whole number of physics steps (physics.step_s = " + std::to_string(s.physics.step_s) + " s)");
+  }
+  {
+    // Checked once both are known: either may be the one the file sets.
+    const double ratio = s.servo.tick_s / s.physics.step_s;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
+      const bool has_tick = root["servo"] && root["servo"]["tick_s"];
+      const bool has_step = root["physics"] && root["physics"]["step_s"];
+      const std::string why = "the servo tick (" + std::to_string(s.servo.tick_s) +
+                              " s) must be a whole number of physics steps (" +
+                              std::to_string(s.physics.step_s) + " s)";
+      if (has_tick || !has_step) {
+        r.Fail(has_tick ? root["servo"]["tick_s"] : root, "servo.tick_s", why);
+      }
+      r.Fail(root["physics"]["step_s"], "physics.step_s", why);
     }
   }
 

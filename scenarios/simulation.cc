@@ -61,6 +61,7 @@ void Simulation::Impl::Dispatch(const Action& action) {
       Eigen::VectorXd selected(static_cast<Eigen::Index>(dofs.size()));
       for (size_t i = 0; i < dofs.size(); ++i) selected[static_cast<Eigen::Index>(i)] = goal[dofs[i]];
       arena->CommandJoints(r, dofs, selected);
+      strikes.Interrupt(r, arena->time_s());
       break;
     }
     case Action::Kind::kPunch:
@@ -230,8 +231,8 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
     hj["duration_s"] = h.duration_s;
     hj["impulse_kg_m_s"] = h.impulse_n_s();
     hj["impulse_vec"] = Vec(h.impulse_W);
-    hj["limb"] = h.limb.empty() ? Json(nullptr) : Json(h.limb);
-    hj["striking_point_speed_m_s"] = h.striking_point_speed_m_s;
+    hj["limb"] = h.striker_motion.limb.empty() ? Json(nullptr) : Json(h.striker_motion.limb);
+    hj["striking_point_speed_m_s"] = h.striker_motion.point_speed_m_s;
     hj["limb_momentum_kg_m_s"] = h.limb_momentum_along_impulse();
     hj["closing_speed_m_s"] = h.closing_speed_m_s;
     hj["contact_point_m"] = Vec(h.p_first_W);

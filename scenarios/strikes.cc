@@ -16,6 +16,10 @@ bool InLimb(const robots::RobotModel& model, robots::LimbId id, int link) {
   return std::find(links.begin(), links.end(), link) != links.end();
 }
 
+// A strike's contact counts until this long after its trajectory ends: the
+// servos lag their setpoints and the follow-through settles.
+constexpr double kStrikeSettle_s = 0.3;
+
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
 
@@ -133,6 +137,7 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   record->planned = true;
   record->t_start_s = t0;
   record->trajectory_ticks = static_cast<int>(std::max(legs.samples.size(), k_punch + arm.samples.size()));
+  record->window_end_s = std::max(legs.t_start_s + legs.duration_s(), arm.t_start_s + arm.duration_s()) + kStrikeSettle_s;
   arena->CommandTrajectory(r, std::move(legs));
   arena->CommandTrajectory(r, std::move(arm));
 }
@@ -157,6 +162,11 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
   const int target_link = planner::TargetLink(opponent, target);
   Eigen::Vector3d forward = me.X_WB.linear().col(0);
   forward.z() = 0;
+  if (forward.norm() < 0.5) {  // the kicker is down (torso past 60 deg from upright)
+    record->plan_status = "not upright";
+    record->note = "the robot is not upright: no kick";
+    return;
+  }
   forward.normalize();
   double near = std::numeric_limits<double>::infinity();
   Eigen::Vector3d face = them.kin.X_WL[static_cast<size_t>(target_link)].translation();
@@ -183,10 +193,13 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
   record->planned = true;
   record->t_start_s = trajectory.t_start_s;
   record->trajectory_ticks = static_cast<int>(plan.samples.size());
+  record->window_end_s = trajectory.t_start_s + trajectory.duration_s() + kStrikeSettle_s;
   arena->CommandTrajectory(r, std::move(trajectory));
 }
 
 void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
+  // A new motion of this robot ends the windows of its earlier strikes.
+  Interrupt(action.robot, arena->time_s());
   StrikeRecord record;
   record.action = &action;
   record.robot = action.robot;
@@ -213,6 +226,7 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
         record.planned = true;
         record.trajectory_ticks = static_cast<int>(plan.samples.size());
         record.t_start_s = trajectory.t_start_s;
+        record.window_end_s = trajectory.t_start_s + trajectory.duration_s() + kStrikeSettle_s;
         arena->CommandTrajectory(action.robot, std::move(trajectory));
       }
       break;
@@ -238,40 +252,60 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
   records_.push_back(record);
 }
 
+void StrikeTracker::Interrupt(int robot, double t_s) {
+  for (StrikeRecord& s : records_) {
+    if (s.robot == robot) s.window_end_s = std::min(s.window_end_s, t_s);
+  }
+}
+
 void StrikeTracker::Update(const arena::Arena& arena) {
   const auto& hits = arena.ledger().hits;
-  // New hits: the first contact of a strike's limb with the opponent.
+  // New hits: the first contact of a strike's limb with the opponent, within
+  // the strike's window. The latest strike is asked first: a punch that never
+  // landed must not take the next one's contact. The ledger's "striker" is
+  // the faster side, which can be a guard moving into a slowing fist, so the
+  // limb may be on either side of the hit.
   for (; hits_seen_ < hits.size(); ++hits_seen_) {
     const arena::Hit& hit = hits[hits_seen_];
     if (hit.striker.kind != arena::BodyRef::Kind::kRobot ||
-        hit.struck.kind != arena::BodyRef::Kind::kRobot) {
+        hit.struck.kind != arena::BodyRef::Kind::kRobot || hit.striker.index == hit.struck.index) {
       continue;
     }
-    for (StrikeRecord& s : records_) {
-      if (s.contact || !s.planned || hit.striker.index != s.robot) continue;
+    for (auto it = records_.rbegin(); it != records_.rend(); ++it) {
+      StrikeRecord& s = *it;
+      if (s.contact || !s.planned) continue;
+      if (hit.t_start_s + 1e-12 < s.t_start_s || hit.t_start_s > s.window_end_s + 1e-12) continue;
       const robots::RobotModel& attacker = arena.model(s.robot);
       robots::LimbId limb;
-      if (!robots::ParseLimbName(s.limb, &limb) || !InLimb(attacker, limb, hit.striker.link)) continue;
-      if (hit.t_start_s + 1e-12 < s.t_start_s) continue;
-      const robots::RobotModel& defender = arena.model(hit.struck.index);
+      if (!robots::ParseLimbName(s.limb, &limb)) continue;
+      const bool limb_strikes = hit.striker.index == s.robot && InLimb(attacker, limb, hit.striker.link);
+      const bool limb_struck = hit.struck.index == s.robot && InLimb(attacker, limb, hit.struck.link);
+      if (!limb_strikes && !limb_struck) continue;
+      const arena::BodyRef& theirs = limb_strikes ? hit.struck : hit.striker;
+      const arena::HitSideMotion& mine = limb_strikes ? hit.striker_motion : hit.struck_motion;
+      const robots::RobotModel& defender = arena.model(theirs.index);
+      planner::Target target = planner::Target::kHead;
+      planner::ParseTarget(s.target, &target);
       s.contact = true;
       s.hit_index = static_cast<int>(hits_seen_);
-      s.struck_link = defender.link(hit.struck.link).name;
-      s.hit = s.struck_link == s.target;
-      s.blocked = InLimb(defender, robots::LimbId::kLArm, hit.struck.link) ||
-                  InLimb(defender, robots::LimbId::kRArm, hit.struck.link);
+      s.impulse_sign = limb_strikes ? 1.0 : -1.0;
+      s.struck_link = defender.link(theirs.link).name;
+      s.hit = theirs.link == planner::TargetLink(defender, target);
+      s.blocked = InLimb(defender, robots::LimbId::kLArm, theirs.link) ||
+                  InLimb(defender, robots::LimbId::kRArm, theirs.link);
       s.t_contact_s = hit.t_start_s;
-      s.fist_speed_m_s = hit.striking_point_speed_m_s;
-      s.limb_momentum_kg_m_s = hit.limb_momentum_W.dot(s.attack_direction_W);
-      s.body_momentum_kg_m_s = hit.body_momentum_W.dot(s.attack_direction_W);
+      s.fist_speed_m_s = mine.point_speed_m_s;
+      s.limb_momentum_kg_m_s = mine.limb_momentum_W.dot(s.attack_direction_W);
+      s.body_momentum_kg_m_s = mine.body_momentum_W.dot(s.attack_direction_W);
       break;
     }
   }
-  // The impulse of a hit grows while it lasts.
+  // The impulse of a hit grows while it lasts; the strike's is what the
+  // opponent received.
   for (StrikeRecord& s : records_) {
     if (s.hit_index < 0) continue;
     const arena::Hit& hit = hits[static_cast<size_t>(s.hit_index)];
-    s.contact_impulse_W = hit.impulse_W;
+    s.contact_impulse_W = s.impulse_sign * hit.impulse_W;
     s.contact_impulse_n_s = hit.impulse_n_s();
   }
 }

@@ -21,6 +21,9 @@ class StrikeTracker {
   void Start(const Action& action, arena::Arena* arena);
   // After each physics step: attribute new hits to the strikes in flight.
   void Update(const arena::Arena& arena);
+  // Robot `robot` starts another motion at t_s: its earlier strikes stop
+  // counting contacts.
+  void Interrupt(int robot, double t_s);
   const std::vector<StrikeRecord>& records() const { return records_; }
 
  private:

@@ -133,8 +133,9 @@ TEST_F(ArenaTest, LedgerImpulseEqualsTheStruckBodysMomentumChange) {
   EXPECT_LT((impulse - momentum).norm(), kImpulseTolerance * momentum.norm())
       << "impulse " << impulse.transpose() << " momentum " << momentum.transpose();
   const Hit& first = ledger.hits.front();
-  EXPECT_EQ(first.limb, "RArm");
-  EXPECT_GT(first.striking_point_speed_m_s, 0.3);
+  EXPECT_EQ(first.striker_motion.limb, "RArm");
+  EXPECT_GT(first.striker_motion.point_speed_m_s, 0.3);
+  EXPECT_EQ(first.struck_motion.point_speed_m_s, 0.0);  // the box was at rest
   EXPECT_GT(first.limb_momentum_along_impulse(), 0.0);
   EXPECT_GT(first.closing_speed_m_s, 0.0);
 }
@@ -202,7 +203,7 @@ std::string Fingerprint(const Arena& arena) {
       os << c.p_W.transpose() << ' ' << c.impulse_on_a_W.transpose() << ' ' << c.normal_impulse_n_s << ';';
     }
   }
-  for (const Hit& h : arena.ledger().hits) os << h.t_start_s << h.impulse_W.transpose() << h.limb_momentum_W.transpose();
+  for (const Hit& h : arena.ledger().hits) os << h.t_start_s << h.impulse_W.transpose() << h.striker_motion.limb_momentum_W.transpose();
   for (int r = 0; r < 2; ++r) os << arena.state(r).q.transpose() << arena.state(r).X_WB.matrix();
   return os.str();
 }
@@ -210,10 +211,13 @@ std::string Fingerprint(const Arena& arena) {
 TEST_F(ArenaTest, SameRunTwiceGivesBitIdenticalLedgers) {
   std::string prints[2];
   for (auto& print : prints) {
-    Arena arena(GuardDef(0.30));
+    ArenaDef def = GuardDef(0.30);
+    def.keep_contact_log = true;
+    Arena arena(def);
     PunchForward(&arena);
     Run(&arena, 0.4);
     ASSERT_FALSE(arena.ledger().hits.empty());
+    ASSERT_FALSE(arena.ledger().log.empty());
     print = Fingerprint(arena);
   }
   EXPECT_EQ(prints[0], prints[1]);

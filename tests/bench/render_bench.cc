@@ -136,11 +136,7 @@ void BM_Pipelined(benchmark::State& state) {
   std::filesystem::remove_all(BenchDirectory(), ignored);
 }
 
-void Sizes(benchmark::internal::Benchmark* bench) {
-  for (int samples : {1, 4}) {
-    bench->Args({640, 480, samples});
-    bench->Args({1280, 720, samples});
-  }
+void Repeat(benchmark::internal::Benchmark* bench) {
   bench->ArgNames({"w", "h", "msaa"});
   bench->Repetitions(5);
   bench->ReportAggregatesOnly(true);
@@ -148,17 +144,17 @@ void Sizes(benchmark::internal::Benchmark* bench) {
   bench->Unit(benchmark::kMillisecond);
 }
 
+void Sizes(benchmark::internal::Benchmark* bench) {
+  for (int samples : {1, 4}) {
+    bench->Args({640, 480, samples});
+    bench->Args({1280, 720, samples});
+  }
+  Repeat(bench);
+}
+
 BENCHMARK(BM_Split)->Apply(Sizes)->UseRealTime();
 BENCHMARK(BM_Render)->Apply(Sizes)->UseRealTime();
-BENCHMARK(BM_EncodePng)
-    ->Args({640, 480, 1})
-    ->Args({1280, 720, 1})
-    ->ArgNames({"w", "h", "msaa"})
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
-    ->MinTime(0.3)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_EncodePng)->Args({640, 480, 1})->Args({1280, 720, 1})->Apply(Repeat)->UseRealTime();
 BENCHMARK(BM_Sequential)->Apply(Sizes)->UseRealTime();
 BENCHMARK(BM_Pipelined)->Apply(Sizes)->UseRealTime();
 

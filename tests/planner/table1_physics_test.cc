@@ -111,8 +111,8 @@ Measured RunRow(PathPlanner planner, Timing timing, CurveType curve = PunchReque
   m.striker = arena.BodyName(h.striker);
   m.struck = arena.BodyName(h.struck);
   m.t_contact_s = h.t_start_s;
-  m.fist_speed_m_s = h.striking_point_speed_m_s;
-  m.limb_momentum = h.limb_momentum_W.dot(m.plan.attack_direction_W);
+  m.fist_speed_m_s = h.striker_motion.point_speed_m_s;
+  m.limb_momentum = h.striker_motion.limb_momentum_W.dot(m.plan.attack_direction_W);
   m.limb_momentum_along_impulse = h.limb_momentum_along_impulse();
   m.impulse = h.impulse_n_s();
   for (int i = 0; i <= first; ++i) {

@@ -194,6 +194,10 @@ std::vector<BadCase> BadCases() {
       {"mesh geometry",
        NaoWith(R"(<sphere radius="0.06"/>)", R"(<mesh filename="head.stl"/>)"),
        R"(link 'head': (visual|collision) geometry is not a primitive)"},
+      {"mimic chain",
+       NaoWith(R"(<limit lower="-2.0857" upper="2.0857" velocity="8.26797" effort="1.547"/>)",
+               R"(<limit lower="-2.0857" upper="2.0857" velocity="8.26797" effort="1.547"/><mimic joint="RHipYawPitch"/>)"),
+       R"(joint 'HeadYaw': <mimic> of 'RHipYawPitch', which itself mimics another joint)"},
       {"zero sphere radius", NaoWith(R"(<sphere radius="0.06"/>)", R"(<sphere radius="0"/>)"),
        R"(link 'head': .*sphere radius must be a positive number)"},
   };

@@ -47,7 +47,7 @@ std::vector<BadScenario> Cases() {
       {"unknown physics key", "name: x\nphysics:\n  stepsize: 0.001\n", 3, "physics.stepsize: unknown key"},
       {"zero solver iterations", "name: x\nphysics: {solver_iterations: 0}\n", 2, "physics.solver_iterations"},
       {"nan friction", "name: x\nphysics: {friction: .nan}\n", 2, "physics.friction: must be a finite"},
-      {"tick not a multiple of the step", "name: x\nservo: {tick_s: 0.0205}\n", 2, "servo.tick_s: must be a whole number"},
+      {"tick not a multiple of the step", "name: x\nservo: {tick_s: 0.0205}\n", 2, "servo.tick_s: the servo tick (0.020500 s) must be a whole number of physics steps"},
       {"zero servo step", "name: x\nservo: {max_step_deg: 0}\n", 2, "servo.max_step_deg: must be in (0, 90]"},
       {"bool that is not", "name: x\nservo: {use_urdf_velocity_limits: maybe}\n", 2, "servo.use_urdf_velocity_limits: expected true or false"},
       {"robots too close", "name: x\nrobots: {distance_m: 0.1}\n", 2, "robots.distance_m: must be in [0.26, 5] m"},
@@ -73,6 +73,10 @@ std::vector<BadScenario> Cases() {
       {"pose joint in an action", "name: x\nactions:\n  - at_s: 0.1\n    robot: blue\n    joints_deg: {RShoulderPitch: 500}\n", 5, "actions[0].joints_deg.RShoulderPitch: must be in"},
       {"step too long", "name: x\nactions:\n  - at_s: 0.1\n    robot: red\n    step_strike: {step_m: 0.5}\n", 5, "actions[0].step_strike.step_m: must be in [0, 0.1] m"},
       {"kick with an arm", "name: x\nactions:\n  - at_s: 0.1\n    robot: red\n    kick: {limb: RArm}\n", 5, "actions[0].kick.limb: unknown limb 'RArm'"},
+      {"step not dividing the default tick", "name: x\nphysics: {step_s: 0.003}\n", 2, "physics.step_s: the servo tick (0.020000 s) must be a whole number of physics steps (0.003000 s)"},
+      {"mimic joint set directly", "name: x\nrobots:\n  red:\n    joints_deg: {RHipYawPitch: -10}\n", 4, "robots.red.joints_deg.RHipYawPitch: follows LHipYawPitch"},
+      {"joint given twice", "name: x\nactions:\n  - at_s: 0.1\n    robot: red\n    joints_deg: {HeadYaw: 10, HeadYaw: 20}\n", 5, "actions[0].joints_deg.HeadYaw: given twice"},
+      {"unreachable punch", "name: x\nrobots: {distance_m: 2.0}\nactions:\n  - {at_s: 0.1, robot: red, punch: {}}\n", 4, "actions[0].punch: target head is"},
       {"zero fps", "name: x\noutput: {fps: 0}\n", 2, "output.fps: must be in [1, 240]"},
       {"unknown camera", "name: x\noutput: {camera: top}\n", 2, "output.camera: unknown camera 'top'"},
       {"tiny frames", "name: x\noutput: {width: 10}\n", 2, "output.width: must be in [16, 4096]"},
@@ -183,7 +187,7 @@ TEST_F(BadInputTest, BadCommandLineValues) {
     options.out_dir = (dir_ / "out").string();
     if (field == "--size") options.size = value;
     if (field == "--camera") options.camera = value;
-    if (field == "--fps") options.fps = -1;
+    if (field == "--fps") options.fps = 0;
     std::ostringstream o, e;
     EXPECT_EQ(RunRunCommand(options, o, e), kExitBadInput) << field;
     EXPECT_NE(e.str().find(field), std::string::npos) << e.str();

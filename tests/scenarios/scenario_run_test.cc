@@ -147,9 +147,27 @@ TEST_F(ScenarioRunTest, BlowUpIsARunFailureWithAFailedReport) {
   const Json report = Json::parse(Read(dir_ / "out/report.json"));
   EXPECT_EQ(report["status"], "failed");
   EXPECT_NE(report["error"].get<std::string>().find("link"), std::string::npos);
-  // The timeseries up to the failure is kept: it is what explains it.
-  const std::string csv = Read(dir_ / "out/timeseries.csv");
+  // The timeseries up to the failure is kept under a name that does not look complete.
+  EXPECT_FALSE(fs::exists(dir_ / "out/timeseries.csv"));
+  const std::string csv = Read(dir_ / "out/timeseries.csv.partial");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1);  // the header: the first step failed
+}
+
+TEST_F(ScenarioRunTest, AContactBelongsToTheStrikeThatMadeIt) {
+  // The first punch is cut off by a pose action before it flies; the second
+  // one lands on the guard. The contact is the second's.
+  const fs::path file = dir_ / "two.yaml";
+  std::ofstream(file) << "# two punches\nname: two\nduration_s: 2.5\nrobots: {distance_m: 0.29}\nactions:\n"
+                         "  - {at_s: 0.3, robot: blue, punch: {limb: LArm, target: head, planner: straight, timing: bezier}}\n"
+                         "  - {at_s: 0.34, robot: blue, pose: guard}\n"
+                         "  - {at_s: 1.2, robot: blue, punch: {limb: LArm, target: head, planner: straight, timing: bezier}}\n"
+                         "output: {frames: false}\n";
+  ASSERT_EQ(Run(file, dir_ / "out", false), kExitOk);
+  const Json report = Json::parse(Read(dir_ / "out/report.json"));
+  ASSERT_EQ(report["strikes"].size(), 2u);
+  EXPECT_TRUE(report["strikes"][0]["struck_link"].is_null()) << report["strikes"][0].dump();
+  EXPECT_EQ(report["strikes"][1]["struck_link"], "r_hand");
+  EXPECT_GT(report["strikes"][1]["t_contact_s"].get<double>(), 1.2);
 }
 
 TEST_F(ScenarioRunTest, StaleOutputsOfAnEarlierRunAreRemoved) {

@@ -64,6 +64,9 @@ struct ArenaDef {
   double distance_m = 0.32;  // torso to torso, along x
   std::array<BoxerDef, 2> boxers;
   std::vector<PropDef> props;
+  // Keep every robot-robot contact point of every step in ledger().log (for
+  // analysis and determinism checks; a long clinch makes it large).
+  bool keep_contact_log = false;
 };
 
 // The state of one robot after a step, in our own terms.
@@ -86,7 +89,7 @@ struct RobotStats {
   double start_torso_height_m = 0.0;
   double min_torso_height_m = 0.0;
   double max_tilt_rad = 0.0;        // torso z axis from vertical
-  bool fell = false;                // torso below half its start height, or tilted past 60 deg
+  bool fell = false;                // torso below 60% of its start height, or tilted past 60 deg
   std::optional<double> fell_at_s;
   // Servo compliance: largest joint speed while driven by the servos alone
   // (no contact with the other robot or a prop within kBackdriveSettle_s).

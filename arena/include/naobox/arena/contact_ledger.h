@@ -31,6 +31,14 @@ struct ContactPoint {
   Eigen::Vector3d impulse_on_a_W = Eigen::Vector3d::Zero();
 };
 
+// How one side of a hit moved at the start of its first contact step.
+struct HitSideMotion {
+  std::string limb;                 // the limb the link belongs to ("RArm"); empty if none
+  double point_speed_m_s = 0.0;     // that limb's tip frame (fist, sole); else the contact point
+  Eigen::Vector3d limb_momentum_W = Eigen::Vector3d::Zero();  // sum m v of the limb's links
+  Eigen::Vector3d body_momentum_W = Eigen::Vector3d::Zero();  // sum m v of the whole robot (or prop)
+};
+
 // One run of consecutive steps in contact between a link of a robot and a
 // link of the other robot (or a prop).
 struct Hit {
@@ -42,18 +50,17 @@ struct Hit {
   // Sum over the hit's steps of the impulses applied to the struck body, N s.
   Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_first_W = Eigen::Vector3d::Zero();  // first contact point
-  // State of the striker at the start of the first contact step:
-  std::string limb;                  // the striking limb ("RArm"), empty if none
-  double striking_point_speed_m_s = 0.0;  // its tip frame (fist, sole); else the contact point
-  Eigen::Vector3d limb_momentum_W = Eigen::Vector3d::Zero();  // sum m v of the limb's links
-  Eigen::Vector3d body_momentum_W = Eigen::Vector3d::Zero();  // sum m v of the whole striker
-  double closing_speed_m_s = 0.0;    // relative normal speed at the contact point
+  // Both sides at the start of the first contact step. The striker is the
+  // side moving faster towards the other along the normal; a guard moving
+  // into a slowing fist can be it, so strike bookkeeping looks at both.
+  HitSideMotion striker_motion, struck_motion;
+  double closing_speed_m_s = 0.0;   // relative normal speed at the contact point
 
   double impulse_n_s() const { return impulse_W.norm(); }
-  // The limb's momentum along the delivered impulse (the report's figure).
+  // The striker's limb momentum along the delivered impulse (the report's figure).
   double limb_momentum_along_impulse() const {
     const double n = impulse_W.norm();
-    return n > 0.0 ? limb_momentum_W.dot(impulse_W / n) : 0.0;
+    return n > 0.0 ? striker_motion.limb_momentum_W.dot(impulse_W / n) : 0.0;
   }
 };
 
@@ -61,7 +68,8 @@ struct ContactLedger {
   // Contacts of the last physics step.
   std::vector<ContactPoint> robot_contacts;  // robot-robot and robot-prop
   std::vector<ContactPoint> floor_contacts;  // anything-floor
-  // Every step that had a robot-robot or robot-prop contact, in order.
+  // Every step that had a robot-robot or robot-prop contact, in order, when
+  // ArenaDef::keep_contact_log is set.
   struct StepRecord {
     std::int64_t step = 0;
     double t_s = 0.0;

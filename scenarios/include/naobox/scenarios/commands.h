@@ -21,7 +21,8 @@ struct RunCommandOptions {
   std::string scenario_path;
   std::string out_dir;
   bool no_frames = false;
-  int fps = 0;           // 0: the scenario's
+  static constexpr int kUnset = -1000000;
+  int fps = kUnset;      // kUnset: the scenario's
   std::string size;      // "WxH"; empty: the scenario's
   std::string camera;    // empty: the scenario's
   bool quiet = false;

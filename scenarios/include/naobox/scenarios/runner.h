@@ -26,7 +26,7 @@ struct RunOptions {
 
 struct RunResult {
   int exit_code = 0;  // 0 ok, 1 run failure (physics blow-up, I/O during the run), 2 bad input
-  std::string error;
+  std::string error;  // one line, ready to print (located for bad scenario input)
   std::filesystem::path out_dir;
   int frames = 0;
 };

@@ -25,6 +25,9 @@ struct StrikeRecord {
   int feature_waypoints = 0;
   int trajectory_ticks = 0;
   double t_start_s = 0.0;
+  // Contacts from t_start_s until here count for this strike: its motion
+  // plus a settling time, cut short when the robot starts another action.
+  double window_end_s = 0.0;
   Eigen::Vector3d attack_direction_W = Eigen::Vector3d::UnitX();
   // Measured at the striking limb's first contact with the opponent:
   bool contact = false;
@@ -32,6 +35,7 @@ struct StrikeRecord {
   bool blocked = false;  // that contact is on the opponent's arm
   std::string struck_link;
   int hit_index = -1;    // into the ledger's hits
+  double impulse_sign = 1.0;  // -1 when the ledger names the opponent as that hit's striker
   double t_contact_s = 0.0;
   double fist_speed_m_s = 0.0;
   double limb_momentum_kg_m_s = 0.0;  // sum m v of the limb along the attack direction
