@@ -12,10 +12,11 @@ namespace naobox::render {
 struct RenderOptions {
   int width = 640;   // pixels, >= 16
   int height = 480;  // pixels, >= 16
-  // Multisample anti-aliasing samples: 0 or 1 = off, else 2, 4 or 8. Off by
-  // default: on llvmpipe 4x more than doubles the frame time (640x480: ~4.6 ->
-  // ~11 ms) and the pipelined rate would fall from ~140 to ~70 frames/s, below
-  // the 120 frames/s target (docs/rendering.md). Use 4 for stills and slow exports.
+  // Multisample anti-aliasing samples: 0 or 1 = off, 2 or 4 = on (llvmpipe's
+  // maximum is 4; more throws). Off by default: on llvmpipe 4x (or 2x, which
+  // costs the same) more than doubles the frame, 640x480 ~3.7 -> ~8.5 ms, and
+  // the pipelined rate would fall from ~240 to ~95 frames/s, below the 120
+  // frames/s target (docs/rendering.md). Use 4 for stills and slow exports.
   int msaa_samples = 1;
   CameraPreset camera = CameraPreset::kSide;
   bool shadows = true;  // planar shadows of the primitives on the floor
