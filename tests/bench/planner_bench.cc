@@ -1,11 +1,14 @@
 // The planner on the Table I requests (docs/planner.md): one IK step, a
-// collision query, and each of the four punches planned end to end.
+// collision query, and each of the four punches planned end to end; the
+// whole-body leg IK and the step and kick plans of scenarios/step_strike.yaml
+// and scenarios/kick.yaml.
 #include <benchmark/benchmark.h>
 
 #include "../planner/test_setup.h"
 #include "naobox/planner/collision.h"
 #include "naobox/planner/ik.h"
 #include "naobox/planner/punch.h"
+#include "naobox/planner/whole_body.h"
 
 namespace {
 
@@ -84,5 +87,45 @@ BENCHMARK(BM_PlanStraight)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanStraightBezier)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanPotentialField)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanBezierPotentialField)->Unit(benchmark::kMillisecond);
+
+void BM_WholeBodyIkShift(benchmark::State& state) {
+  // One leg-IK solve: the CoM 2 cm towards the left sole, both soles planted.
+  const Eigen::VectorXd q = Pose("guard");
+  const robots::Kinematics kin = robots::ForwardKinematics(Nao(), q);
+  planner::WholeBodyGoal goal;
+  goal.stance = planner::Side::kLeft;
+  goal.X_WStance = kin.X_WL[static_cast<size_t>(Nao().FindLink("l_sole"))];
+  goal.X_WSwing = kin.X_WL[static_cast<size_t>(Nao().FindLink("r_sole"))];
+  goal.com_xy_W = robots::CenterOfMass(Nao(), kin).head<2>() + Eigen::Vector2d(0.0, 0.02);
+  for (auto _ : state) {
+    const planner::WholeBodyIkResult r = planner::SolveWholeBody(Nao(), goal, q);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+BENCHMARK(BM_WholeBodyIkShift)->Unit(benchmark::kMicrosecond);
+
+void BM_PlanStep(benchmark::State& state) {
+  const Eigen::VectorXd q = Pose("guard");
+  planner::StepDef def;
+  def.stepping = planner::Side::kRight;
+  for (auto _ : state) {
+    const planner::StepPlan plan = planner::PlanStep(Nao(), Eigen::Isometry3d::Identity(), q, def);
+    benchmark::DoNotOptimize(plan.samples.data());
+    state.counters["ticks"] = static_cast<double>(plan.samples.size());
+  }
+}
+BENCHMARK(BM_PlanStep)->Unit(benchmark::kMillisecond);
+
+void BM_PlanKick(benchmark::State& state) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = planner::testing::RedPose();
+  const Eigen::Vector3d face = X_WB * Eigen::Vector3d(0.22, 0.0, 0.0);
+  for (auto _ : state) {
+    const planner::KickPlan plan = planner::PlanKick(Nao(), X_WB, q, face, planner::KickDef{});
+    benchmark::DoNotOptimize(plan.samples.data());
+    state.counters["ticks"] = static_cast<double>(plan.samples.size());
+  }
+}
+BENCHMARK(BM_PlanKick)->Unit(benchmark::kMillisecond);
 
 }  // namespace
