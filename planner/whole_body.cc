@@ -386,27 +386,45 @@ Eigen::Vector3d FloorForward(const Eigen::Isometry3d& X_WB) {
   return forward.norm() < kMinHorizontal ? Eigen::Vector3d::Zero() : Eigen::Vector3d(forward.normalized());
 }
 
+// Where a one-foot motion starts: both soles, the floor's forward direction,
+// the CoM. False when the robot is not upright.
+struct StanceStart {
+  Eigen::Isometry3d X_WStance, X_WSwing0;
+  Eigen::Vector3d forward;
+  Eigen::Vector2d com0;
+};
+
+bool StartOnStance(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
+                   const Eigen::VectorXd& q0, Side stance, StanceStart* start) {
+  robots::Kinematics kin0;
+  robots::ForwardKinematics(model, X_WB, q0, &kin0);
+  start->X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
+  start->X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(Other(stance))).tip_link)];
+  start->forward = FloorForward(X_WB);
+  start->com0 = robots::CenterOfMass(model, kin0).head<2>();
+  return !start->forward.isZero();
+}
+
 }  // namespace
 
 StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
                   const Eigen::VectorXd& q0, const StepDef& def) {
   StepPlan plan;
   const Side stance = Other(def.stepping);
-  robots::Kinematics kin0;
-  robots::ForwardKinematics(model, X_WB, q0, &kin0);
-  const Eigen::Isometry3d X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
-  const Eigen::Isometry3d X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(def.stepping)).tip_link)];
-  const Eigen::Vector3d forward = FloorForward(X_WB);
-  if (forward.isZero()) {
+  StanceStart start;
+  if (!StartOnStance(model, X_WB, q0, stance, &start)) {
     plan.status = StepStatus::kIkFailed;
     plan.message = "the robot is not upright: no step";
     return plan;
   }
+  const Eigen::Isometry3d& X_WStance = start.X_WStance;
+  const Eigen::Isometry3d& X_WSwing0 = start.X_WSwing0;
+  const Eigen::Vector3d& forward = start.forward;
   Eigen::Isometry3d X_WLanded = X_WSwing0;
   X_WLanded.translation() += def.step_m * forward;
   plan.X_WStepped = X_WLanded;
 
-  const Eigen::Vector2d com0 = robots::CenterOfMass(model, kin0).head<2>();
+  const Eigen::Vector2d com0 = start.com0;
   const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance);
   const Eigen::Vector2d over_landed = OverFoot(model, def.stepping, X_WLanded);
   const Eigen::Vector2d com_end = over_stance + def.transfer_fraction * (over_landed - over_stance);
@@ -465,19 +483,18 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
                   const Eigen::VectorXd& q0, const Eigen::Vector3d& face_W, const KickDef& def) {
   KickPlan plan;
   const Side stance = Other(def.kicking);
-  robots::Kinematics kin0;
-  robots::ForwardKinematics(model, X_WB, q0, &kin0);
-  const Eigen::Isometry3d X_WStance = kin0.X_WL[At(model.limb(LegOf(stance)).tip_link)];
-  const Eigen::Isometry3d X_WSwing0 = kin0.X_WL[At(model.limb(LegOf(def.kicking)).tip_link)];
-  const Eigen::Vector3d forward = FloorForward(X_WB);
-  if (forward.isZero()) {
+  StanceStart start;
+  if (!StartOnStance(model, X_WB, q0, stance, &start)) {
     plan.status = StepStatus::kIkFailed;
     plan.message = "the robot is not upright: no kick";
     return plan;
   }
+  const Eigen::Isometry3d& X_WStance = start.X_WStance;
+  const Eigen::Isometry3d& X_WSwing0 = start.X_WSwing0;
+  const Eigen::Vector3d& forward = start.forward;
   plan.attack_direction_W = forward;
 
-  const Eigen::Vector2d com0 = robots::CenterOfMass(model, kin0).head<2>();
+  const Eigen::Vector2d com0 = start.com0;
   // The CoM goes just inside the stance sole's inner edge: far enough in for
   // the margin, no further, so that the hips shift (and the kicking leg must
   // roll) as little as possible.
