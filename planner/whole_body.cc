@@ -609,8 +609,8 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
                      def.extend_duration_scale);
     plan.extend_end_s = b.time_s();
     ok = ok && b.Phase(def.hold_s, [&](double, WholeBodyGoal* h) { *h = g; }, true) &&
-         b.JointMove(q_cocked_solved, Curve(CurveType::kA), true, X_WChamber, 2.0) &&
-         b.JointMove(q_chamber, Curve(CurveType::kA), true, X_WChamber, 2.0) &&
+         b.JointMove(q_cocked_solved, Curve(CurveType::kA), true, X_WChamber, def.retract_duration_scale) &&
+         b.JointMove(q_chamber, Curve(CurveType::kA), true, X_WChamber, def.retract_duration_scale) &&
          b.Phase(def.lower_s, [&](double s, WholeBodyGoal* h) {
            // Airborne until the last tick, which must land flat.
            h->swing_orientation_weight = s < 1.0 ? kAirborneSoleWeight : 1.0;

@@ -127,36 +127,34 @@ std::string StepStatusName(StepStatus status);
 // (shin and foot) kicks the opponent's torso with the sole, then comes back.
 struct KickDef {
   Side kicking = Side::kRight;
-  double shift_s = 0.8;      // CoM over the stance foot
-  double chamber_s = 0.5;    // knee up: the sole lifted chamber_height_m, still flat
+  // Phases, in order (durations in s):
+  double shift_s = 0.8;      // CoM over the stance foot; the arms open, clear of the knee
+  double chamber_s = 0.5;    // the sole lifted chamber_height_m and forward chamber_forward_m
   double chamber_height_m = 0.08;
-  double chamber_forward_m = 0.03;  // and moved forward this much (less ankle flexion)
+  double chamber_forward_m = 0.03;
+  double cock_s = 0.4;       // the thigh up to the extended hip angle, knee folded
+  double cocked_knee_rad = 1.9;
+  double cocked_ankle_rad = -0.6;
+  // The strike: a joint-space move from the cocked leg to the extended one
+  // (hip pitched to its limit, knee straight, this ankle angle: 0 puts the
+  // sole square to the shin), timed by curve B (fast_end) or A, held to the
+  // servo limit and stretched by extend_duration_scale. At 1 the hip motors
+  // (3 N m) cannot lift the leg that fast: the reaction pitches the torso
+  // forward and the leg never straightens.
+  double extended_ankle_rad = 0.0;
+  bool fast_end = true;
+  double extend_duration_scale = 2.0;
+  double hold_s = 0.2;                  // extended
+  double retract_duration_scale = 2.0;  // back to the cocked leg, then the chamber (curve A)
+  double lower_s = 0.5;                 // the sole back on the floor where it was
+  double unshift_s = 0.8;               // CoM back between the feet
+  // The plan is refused unless the extended sole passes the target's face by this.
+  double min_penetration_m = 0.01;
   // In the air the kicking foot follows the hips this fraction of the way
   // towards the stance side (held where it stood, the leg would need more hip
   // and ankle roll than the Nao has; all the way, it would rub the stance leg).
   double airborne_follow = 0.6;
-  // The kick: from the chamber to the extended leg, joint space, timed by the
-  // curve (B: fastest at the end) and held to the servo limit.
-  bool fast_end = true;      // curve B; false: curve A (slowing at the end)
-  // The extension's duration as a multiple of the shortest the servo limit
-  // allows. At 1 the hip motors (3 N m) cannot lift the leg that fast: the
-  // reaction pitches the torso forward and the leg never straightens.
-  double extend_duration_scale = 2.0;
-  double hold_s = 0.2;       // extended
-  double retract_s = 0.5;    // back to the chamber
-  double lower_s = 0.5;      // sole back on the floor where it was
-  double unshift_s = 0.8;    // CoM back between the feet
-  // Then the leg cocks: the thigh up to the extended hip angle, knee folded.
-  double cock_s = 0.4;
-  double cocked_knee_rad = 1.9;
-  double cocked_ankle_rad = -0.6;
-  // The extended leg: hip pitched to its limit, knee straight, and this
-  // ankle angle (0: the sole square to the shin, facing the target).
-  double extended_ankle_rad = 0.0;
-  // The plan is refused unless the extended sole passes the target's face by this.
-  double min_penetration_m = 0.01;
-  // The torso leans back this much during the kick (rad), for reach and balance.
-  double lean_back_rad = 0.12;
+  double lean_back_rad = 0.12;  // the torso leans back this much, for reach and balance
   double com_margin_m = 0.005;  // CoM inside the stance sole by at least this
   double com_inset_m = 0.02;    // CoM goal: this far inside the stance sole's inner edge
   double tick_s = 0.02;

@@ -1,0 +1,147 @@
+// The whole-body planner: leg IK with a planted foot, step and kick plans.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "naobox/planner/whole_body.h"
+#include "test_setup.h"
+
+namespace naobox::planner {
+namespace {
+
+using testing::Nao;
+using testing::Pose;
+
+// The IK's own acceptance (0.1 mm, 0.1 mrad) with room for the last step.
+constexpr double kIkTolerance = 1e-6;
+// The servo limit per tick, 10 degrees, with rounding slack.
+constexpr double kMaxStep_rad = 10.0 * M_PI / 180.0 + 1e-9;
+
+Eigen::Isometry3d SolePose(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q, const char* sole) {
+  robots::Kinematics kin;
+  robots::ForwardKinematics(Nao(), X_WB, q, &kin);
+  return kin.X_WL[static_cast<size_t>(Nao().FindLink(sole))];
+}
+
+double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a * b.transpose()).angle();
+}
+
+TEST(WholeBodyIk, ShiftsTheCentreOfMassWithBothSolesPlantedAndFlat) {
+  const Eigen::VectorXd q = Pose("guard");
+  const robots::Kinematics kin = robots::ForwardKinematics(Nao(), q);
+  WholeBodyGoal goal;
+  goal.stance = Side::kLeft;
+  goal.X_WStance = kin.X_WL[static_cast<size_t>(Nao().FindLink("l_sole"))];
+  goal.X_WSwing = kin.X_WL[static_cast<size_t>(Nao().FindLink("r_sole"))];
+  goal.com_xy_W = robots::CenterOfMass(Nao(), kin).head<2>() + Eigen::Vector2d(0.005, 0.03);
+  const WholeBodyIkResult r = SolveWholeBody(Nao(), goal, q);
+  ASSERT_TRUE(r.converged) << r.Describe();
+  // Newton-like convergence means the re-rooted Jacobians are right.
+  EXPECT_LE(r.iterations, 6);
+  robots::Kinematics out;
+  robots::ForwardKinematics(Nao(), r.X_WB, r.q, &out);
+  EXPECT_LT((robots::CenterOfMass(Nao(), out).head<2>() - goal.com_xy_W).norm(), kIkTolerance);
+  const Eigen::Isometry3d left = SolePose(r.X_WB, r.q, "l_sole");
+  const Eigen::Isometry3d right = SolePose(r.X_WB, r.q, "r_sole");
+  EXPECT_LT((left.translation() - goal.X_WStance.translation()).norm(), 1e-12);  // by construction
+  EXPECT_LT((right.translation() - goal.X_WSwing.translation()).norm(), kIkTolerance);
+  EXPECT_LT(AngleBetween(right.linear(), goal.X_WSwing.linear()), kIkTolerance);
+  EXPECT_LT(std::acos(std::min(1.0, r.X_WB.linear()(2, 2))), kIkTolerance);  // torso upright
+  EXPECT_EQ(r.q[Nao().FindDof("RHipYawPitch")], r.q[Nao().FindDof("LHipYawPitch")]);
+  // Arms and head are not the IK's: untouched.
+  for (int d : Nao().limb(robots::LimbId::kRArm).dofs) EXPECT_EQ(r.q[d], q[d]);
+}
+
+TEST(WholeBodyIk, ReportsWhatStopsIt) {
+  // A CoM goal far outside the feet cannot be met: a residual and the joints
+  // on their limits, not an exception.
+  const Eigen::VectorXd q = Pose("guard");
+  const robots::Kinematics kin = robots::ForwardKinematics(Nao(), q);
+  WholeBodyGoal goal;
+  goal.X_WStance = kin.X_WL[static_cast<size_t>(Nao().FindLink("l_sole"))];
+  goal.X_WSwing = kin.X_WL[static_cast<size_t>(Nao().FindLink("r_sole"))];
+  goal.com_xy_W = Eigen::Vector2d(0.0, 0.5);
+  const WholeBodyIkResult r = SolveWholeBody(Nao(), goal, q);
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.residual, 0.1);
+  EXPECT_FALSE(r.joints_at_limits.empty());
+  EXPECT_NE(r.Describe().find("at limits"), std::string::npos) << r.Describe();
+}
+
+TEST(SupportMargin, InsideOutsideAndBetweenTheFeet) {
+  const robots::Kinematics kin = robots::ForwardKinematics(Nao(), Pose("guard"));
+  const Eigen::Isometry3d l = kin.X_WL[static_cast<size_t>(Nao().FindLink("l_sole"))];
+  const Eigen::Isometry3d r = kin.X_WL[static_cast<size_t>(Nao().FindLink("r_sole"))];
+  const SoleFootprint f = FootprintOf(Nao(), Side::kLeft);
+  EXPECT_NEAR(f.front_m - f.back_m, 0.16, 1e-9);  // the foot box
+  EXPECT_NEAR(f.left_m - f.right_m, 0.088, 1e-9);
+  // Between the feet: inside the double-support hull, outside either sole.
+  const Eigen::Vector2d middle = 0.5 * (l.translation() + r.translation()).head<2>() + Eigen::Vector2d(0.03, 0);
+  EXPECT_GT(SupportMargin(Nao(), {Side::kLeft, Side::kRight}, {l, r}, middle), 0.03);
+  EXPECT_LT(SupportMargin(Nao(), {Side::kLeft}, {l}, middle), 0.0);
+  // 1 cm in front of the left toe is outside by 1 cm.
+  const Eigen::Vector2d toe = (l * Eigen::Vector3d(f.front_m + 0.01, 0.0, 0.0)).head<2>();
+  EXPECT_NEAR(SupportMargin(Nao(), {Side::kLeft}, {l}, toe), -0.01, 1e-9);
+}
+
+TEST(PlanStep, StepsTheFootForwardWithinTheLimitAndTheSupport) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = testing::RedPose();
+  StepDef def;
+  def.stepping = Side::kRight;
+  def.step_m = 0.04;
+  const StepPlan plan = PlanStep(Nao(), X_WB, q, def);
+  ASSERT_EQ(plan.status, StepStatus::kOk) << plan.message;
+  ASSERT_GT(plan.samples.size(), 10u);
+  EXPECT_GE(plan.min_support_margin_m, def.com_margin_m);
+  const Eigen::Isometry3d left0 = SolePose(X_WB, q, "l_sole");
+  const Eigen::Isometry3d right0 = SolePose(X_WB, q, "r_sole");
+  for (size_t k = 0; k < plan.samples.size(); ++k) {
+    if (k > 0) {
+      EXPECT_LE((plan.samples[k] - plan.samples[k - 1]).cwiseAbs().maxCoeff(), kMaxStep_rad) << k;
+    }
+    // The planted sole never moves.
+    EXPECT_LT((SolePose(plan.X_WB[k], plan.samples[k], "l_sole").translation() - left0.translation()).norm(), 1e-9) << k;
+  }
+  const Eigen::Isometry3d right_end = SolePose(plan.X_WB.back(), plan.samples.back(), "r_sole");
+  EXPECT_NEAR(right_end.translation().x() - right0.translation().x(), def.step_m, 1e-4);
+  EXPECT_NEAR(right_end.translation().z(), right0.translation().z(), 1e-4);
+  EXPECT_LT(AngleBetween(right_end.linear(), right0.linear()), 1e-4);  // lands flat
+  EXPECT_GT(plan.transfer_end_s, plan.transfer_start_s);
+}
+
+TEST(PlanStep, RefusesAFallenRobot) {
+  Eigen::Isometry3d lying = testing::RedPose();
+  lying.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const StepPlan plan = PlanStep(Nao(), lying, Pose("guard"), StepDef{});
+  EXPECT_NE(plan.status, StepStatus::kOk);
+  EXPECT_TRUE(plan.samples.empty());
+}
+
+TEST(PlanKick, ReachesPastTheFaceWithinTheLimitOnOneFoot) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = testing::RedPose();
+  // The front of blue's torso box at the Table I distance, less 5 cm.
+  const Eigen::Vector3d face = X_WB * Eigen::Vector3d(0.22, 0.0, 0.0);
+  const KickPlan plan = PlanKick(Nao(), X_WB, q, face, KickDef{});
+  ASSERT_EQ(plan.status, StepStatus::kOk) << plan.message;
+  EXPECT_GE(plan.min_support_margin_m, KickDef{}.com_margin_m);
+  EXPECT_GT(plan.sole_goal_W.x(), face.x() + KickDef{}.min_penetration_m - 1e-9);
+  EXPECT_LT(plan.extend_start_s, plan.extend_end_s);
+  for (size_t k = 1; k < plan.samples.size(); ++k) {
+    EXPECT_LE((plan.samples[k] - plan.samples[k - 1]).cwiseAbs().maxCoeff(), kMaxStep_rad) << k;
+  }
+  // It ends where it began: both soles down, arms back in guard.
+  const Eigen::Isometry3d right0 = SolePose(X_WB, q, "r_sole");
+  const Eigen::Isometry3d right_end = SolePose(plan.X_WB.back(), plan.samples.back(), "r_sole");
+  EXPECT_LT((right_end.translation() - right0.translation()).norm(), 1e-3);
+  for (int d : Nao().limb(robots::LimbId::kLArm).dofs) EXPECT_NEAR(plan.samples.back()[d], q[d], 1e-9);
+  // Too far: refused with the reason.
+  const KickPlan far = PlanKick(Nao(), X_WB, q, X_WB * Eigen::Vector3d(0.5, 0.0, 0.0), KickDef{});
+  EXPECT_NE(far.status, StepStatus::kOk);
+  EXPECT_NE(far.message.find("cannot reach"), std::string::npos) << far.message;
+}
+
+}  // namespace
+}  // namespace naobox::planner
