@@ -20,6 +20,15 @@ bool InLimb(const robots::RobotModel& model, robots::LimbId id, int link) {
 // servos lag their setpoints and the follow-through settles.
 constexpr double kStrikeSettle_s = 0.3;
 
+// What a strike's record says of its punch plan.
+void RecordPlan(const planner::PunchPlan& plan, StrikeRecord* record) {
+  record->plan_status = std::string(planner::PlanStatusName(plan.status));
+  record->waypoints = static_cast<int>(plan.raw_waypoints.size());
+  record->feature_waypoints = static_cast<int>(plan.feature_waypoints.size());
+  record->attack_direction_W = plan.attack_direction_W;
+  record->note = plan.message;
+}
+
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
 
@@ -110,11 +119,7 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
     const double ticks = TicksToContact(punch);
     k_punch = static_cast<size_t>(std::max(0.0, static_cast<double>(k_contact) - ticks));
   }
-  record->plan_status = std::string(planner::PlanStatusName(punch.status));
-  record->waypoints = static_cast<int>(punch.raw_waypoints.size());
-  record->feature_waypoints = static_cast<int>(punch.feature_waypoints.size());
-  record->attack_direction_W = punch.attack_direction_W;
-  record->note = punch.message;
+  RecordPlan(punch, record);
   if (!punch.ok()) return;
 
   const double t0 = NextTick(arena->time_s(), tick);
@@ -212,11 +217,7 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
       record.planner = action.punch.planner;
       record.timing = action.punch.timing;
       const planner::PunchPlan plan = PlanPunchAction(action, *arena);
-      record.plan_status = std::string(planner::PlanStatusName(plan.status));
-      record.waypoints = static_cast<int>(plan.raw_waypoints.size());
-      record.feature_waypoints = static_cast<int>(plan.feature_waypoints.size());
-      record.attack_direction_W = plan.attack_direction_W;
-      record.note = plan.message;
+      RecordPlan(plan, &record);
       if (plan.ok() && !plan.samples.empty()) {
         arena::JointTrajectory trajectory;
         trajectory.t_start_s = NextTick(arena->time_s(), plan.tick_s);
