@@ -33,10 +33,6 @@ size_t At(int i) { return static_cast<size_t>(i); }
 constexpr double kFallHeightFraction = 0.6;
 constexpr double kFallTiltRad = 60.0 * std::numbers::pi / 180.0;
 
-// Two robots closer than this at the start (torso to torso) interpenetrate in
-// guard and explode in Bullet (DEPENDENCIES.md): refuse them.
-constexpr double kMinStartDistance_m = 0.26;
-
 // Collision-object user indices: what a contact touches.
 enum UserKind : int { kUserRobot = 1, kUserProp = 2, kUserFloor = 3 };
 
@@ -939,30 +935,51 @@ std::string Arena::Impl::CheckBlowUp(double t) const {
   return "";
 }
 
+const std::vector<input::Field<PhysicsDef>>& PhysicsDef::Fields() {
+  static const std::vector<input::Field<PhysicsDef>> fields = {
+      {"step_s", &PhysicsDef::step_s, {1e-4, 0.01, false, "s"}},
+      {"solver_iterations", &PhysicsDef::solver_iterations, {1, 200, false, ""}},
+      {"impact_solver_iterations", &PhysicsDef::impact_solver_iterations, {1, 500, false, ""}},
+      {"gravity_m_s2", &PhysicsDef::gravity_m_s2, {0.0, 30.0, false, "m/s^2"}},
+      {"friction", &PhysicsDef::friction, {0.0, 5.0, false, ""}},
+      {"restitution", &PhysicsDef::restitution, {0.0, 1.0, false, ""}},
+      {"contact_stiffness_n_m", &PhysicsDef::contact_stiffness_n_m, {1e3, 1e9, false, "N/m"}},
+      {"contact_damping_n_s_m", &PhysicsDef::contact_damping_n_s_m, {1e2, 1e8, false, "N s/m"}},
+      {"max_link_speed_m_s", &PhysicsDef::max_link_speed_m_s, {0.0, 1000.0, true, "m/s"}},
+      {"max_joint_speed_rad_s", &PhysicsDef::max_joint_speed_rad_s, {0.0, 1000.0, true, "rad/s"}},
+  };
+  return fields;
+}
+
+std::optional<input::InputError> ArenaDef::Check() const {
+  if (auto e = input::CheckFields(physics, PhysicsDef::Fields(), "physics")) return e;
+  if (auto e = input::CheckFields(servo, ServoDef::Fields(), "servo")) return e;
+  if (std::string why = input::OutOfRange(distance_m, kDistanceRange); !why.empty()) {
+    return input::InputError("robots.distance_m", why);
+  }
+  const double ratio = servo.tick_s / physics.step_s;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
+    std::ostringstream os;
+    os << "the servo tick (" << servo.tick_s << " s) must be a whole number of physics steps ("
+       << physics.step_s << " s)";
+    return input::InputError(std::vector<std::string>{"servo.tick_s", "physics.step_s"}, os.str());
+  }
+  return std::nullopt;
+}
+
 Model::Model() : impl_(std::make_unique<Impl>()) {}
 Model::~Model() = default;
 
 std::shared_ptr<const Model> Model::Compile(const ArenaDef& def) {
-  const PhysicsDef& physics = def.physics;
-  if (!(physics.step_s > 0.0) || !(def.servo.tick_s > 0.0)) {
-    throw ArenaError("physics.step_s and servo.tick_s must be positive");
-  }
-  const double ratio = def.servo.tick_s / physics.step_s;
-  const int steps_per_tick = static_cast<int>(std::lround(ratio));
-  if (steps_per_tick < 1 || std::abs(ratio - steps_per_tick) > 1e-9 * ratio) {
-    throw ArenaError("servo.tick_s (" + std::to_string(def.servo.tick_s) +
-                     " s) must be a whole number of physics steps (physics.step_s = " +
-                     std::to_string(physics.step_s) + " s)");
-  }
-  if (!(def.distance_m >= kMinStartDistance_m)) {
-    throw ArenaError("robots.distance_m = " + std::to_string(def.distance_m) +
-                     ": the robots would overlap (at least " + std::to_string(kMinStartDistance_m) +
-                     " m torso to torso)");
-  }
+  if (const std::optional<input::InputError> e = def.Check()) throw ArenaError(e->fields(), e->reason());
+  const int steps_per_tick = static_cast<int>(std::lround(def.servo.tick_s / def.physics.step_s));
   for (const BoxerDef& boxer : def.boxers) {
-    if (boxer.model == nullptr) throw ArenaError("boxer '" + boxer.name + "' has no model");
+    // A caller's mistake, not the input's.
+    if (boxer.model == nullptr) throw std::invalid_argument("arena: boxer '" + boxer.name + "' has no model");
     if (boxer.q0.size() != boxer.model->num_dofs()) {
-      throw ArenaError("boxer '" + boxer.name + "': start configuration has the wrong size");
+      throw std::invalid_argument("arena: boxer '" + boxer.name + "': start configuration has " +
+                                  std::to_string(boxer.q0.size()) + " values, the model " +
+                                  std::to_string(boxer.model->num_dofs()) + " dofs");
     }
   }
   std::shared_ptr<Model> model(new Model());
@@ -978,7 +995,7 @@ std::shared_ptr<const Model> Model::Compile(const ArenaDef& def) {
     robots::ForwardKinematics(*boxer.model, Eigen::Isometry3d::Identity(), boxer.q0, &kin);
     const robots::Aabb bounds = robots::CollisionBounds(*boxer.model, kin);
     if (!(bounds.min.z() <= bounds.max.z())) {
-      throw ArenaError("boxer '" + boxer.name + "': model '" + boxer.model->name() + "' (" +
+      throw ArenaError("robots." + boxer.name + ".urdf", "model '" + boxer.model->name() + "' (" +
                        boxer.model->source() + ") has no collision shapes to stand on");
     }
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -1056,7 +1073,7 @@ std::uint64_t ArenaState::Hash() const {
 Arena::Arena(const ArenaDef& def) : Arena(Model::Compile(def)) {}
 
 Arena::Arena(std::shared_ptr<const Model> model) : impl_(std::make_unique<Impl>()) {
-  if (!model) throw ArenaError("no model");
+  if (!model) throw std::invalid_argument("arena: no model");
   Impl& m = *impl_;
   m.compiled = std::move(model);
   m.def = &m.compiled->def();
@@ -1084,10 +1101,12 @@ Arena::Arena(std::shared_ptr<const Model> model) : impl_(std::make_unique<Impl>(
   m.RecordContacts();
   for (const ContactPoint& c : m.ledger.robot_contacts) {
     if (c.distance_m < 0.0 && c.a.kind == BodyRef::Kind::kRobot && c.b.kind == BodyRef::Kind::kRobot) {
-      throw ArenaError("robots overlap at the start (" + BodyName(c.a) + " touches " +
-                       BodyName(c.b) + " at x = " + std::to_string(c.p_W.x()) + ", depth " +
-                       std::to_string(-c.distance_m) +
-                       " m): increase robots.distance_m or change the start poses");
+      std::ostringstream os;
+      os.precision(3);
+      os << "the robots overlap at the start (" << BodyName(c.a) << " touches " << BodyName(c.b) << " at x = "
+         << c.p_W.x() << " m, " << -c.distance_m * 1000.0 << " mm deep): increase robots.distance_m or change "
+         << "the start poses";
+      throw ArenaError(std::vector<std::string>{"robots.distance_m", "robots.red.pose", "robots.blue.pose"}, os.str());
     }
   }
   m.ledger.robot_contacts.clear();
@@ -1103,9 +1122,9 @@ ArenaState Arena::Snapshot() {
 }
 
 void Arena::Restore(const ArenaState& state) {
-  if (!state.impl_) throw ArenaError("restore: an empty ArenaState (take one with Snapshot())");
+  if (!state.impl_) throw std::invalid_argument("restore: an empty ArenaState (take one with Snapshot())");
   if (state.impl_->model != impl_->compiled) {
-    throw ArenaError("restore: the state was taken from an arena of another Model");
+    throw std::invalid_argument("restore: the state was taken from an arena of another Model");
   }
   impl_->Apply(*state.impl_);
 }

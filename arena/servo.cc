@@ -6,6 +6,18 @@
 #include "naobox/robots/kinematics.h"
 
 namespace naobox::arena {
+
+const std::vector<input::Field<ServoDef>>& ServoDef::Fields() {
+  static const std::vector<input::Field<ServoDef>> fields = {
+      {"tick_s", &ServoDef::tick_s, {0.001, 0.1, false, "s"}},
+      {"max_step_deg", &ServoDef::max_step_deg, {0.0, 90.0, true, "deg"}},
+      {"use_urdf_velocity_limits", &ServoDef::use_urdf_velocity_limits, {}},
+      {"tracking_time_constant_s", &ServoDef::tracking_time_constant_s, {0.001, 1.0, false, "s"}},
+      {"effort_scale", &ServoDef::effort_scale, {0.0, 10.0, false, ""}},
+  };
+  return fields;
+}
+
 Servo::Servo(const robots::RobotModel& model, const ServoDef& def, const Eigen::VectorXd& q0)
     : model_(&model),
       def_(def),

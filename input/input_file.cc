@@ -27,8 +27,13 @@ class FileDescriptor {
   int fd_;
 };
 
-[[noreturn]] void Fail(const std::string& prefix, const std::string& reason) {
-  throw InputFileError(prefix + reason);
+struct Where {
+  Location location;
+  std::string what;
+};
+
+[[noreturn]] void Fail(const Where& where, const std::string& reason) {
+  throw InputFileError(where.location, where.what, reason);
 }
 
 std::string Errno(const char* doing) {
@@ -39,8 +44,7 @@ std::string Errno(const char* doing) {
 
 std::string ReadInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes,
                           std::string_view what) {
-  const std::string prefix =
-      Printable(path.string(), std::string::npos) + ": error: " + std::string(what) + ": ";
+  const Where prefix{{Printable(path.string(), std::string::npos)}, std::string(what)};
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
   const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
   if (fd.get() < 0) {

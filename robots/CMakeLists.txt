@@ -7,8 +7,8 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 
 naobox_module(robots
   SOURCES robot_model.cc urdf_xml.cc kinematics.cc poses.cc summary.cc rigid_bodies.cc trajectory.cc
-  PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS naobox::input urdfdom::urdfdom_model EXPAT::EXPAT ${TINYXML_LIBRARY})
+  PUBLIC_DEPS Eigen3::Eigen naobox::input
+  PRIVATE_DEPS urdfdom::urdfdom_model EXPAT::EXPAT ${TINYXML_LIBRARY})
 target_include_directories(naobox_robots SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
 target_compile_definitions(naobox_robots PRIVATE TIXML_USE_STL)
 add_subdirectory(bullet)

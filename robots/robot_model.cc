@@ -276,7 +276,7 @@ RobotModel RobotModel::LoadFile(const std::filesystem::path& path) {
   try {
     text = input::ReadInputFile(path, kMaxUrdfBytes, "URDF file");
   } catch (const input::InputFileError& e) {
-    throw ModelError(e.what());
+    throw ModelError(e.location(), e.field(), e.reason());
   }
   return LoadString(text, path.string());
 }

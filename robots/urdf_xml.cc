@@ -2,6 +2,7 @@
 
 #include <expat.h>
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -142,11 +143,7 @@ void OnDoctype(void* data, const XML_Char*, const XML_Char*, const XML_Char*, in
 }  // namespace
 
 void FailAt(const std::string& source, XmlPosition at, const std::string& reason) {
-  std::ostringstream os;
-  os << source;
-  if (at.line > 0) os << ':' << at.line << ':' << at.column;
-  os << ": error: " << reason;
-  throw ModelError(input::Printable(os.str(), std::string::npos));
+  throw ModelError(input::Location{source, std::max(at.line, 0), std::max(at.column, 0)}, "", reason);
 }
 
 UrdfXmlIndex CheckUrdfXml(std::string_view xml, const std::string& source) {

@@ -329,7 +329,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     if (n["max_step_deg"]) v.max_step_deg = r.Number(n["max_step_deg"], "servo.max_step_deg", 0.0, 90.0, "deg", true);
     if (n["use_urdf_velocity_limits"]) v.use_urdf_velocity_limits = r.Bool(n["use_urdf_velocity_limits"], "servo.use_urdf_velocity_limits");
     if (n["tracking_time_constant_s"]) v.tracking_time_constant_s = r.Number(n["tracking_time_constant_s"], "servo.tracking_time_constant_s", 0.001, 1.0, "s");
-    if (n["effort_scale"]) v.effort_scale = r.Number(n["effort_scale"], "servo.effort_scale", 0.0, 10.0, "", true);
+    if (n["effort_scale"]) v.effort_scale = r.Number(n["effort_scale"], "servo.effort_scale", 0.0, 10.0, "");
   }
   {
     // Checked once both are known: either may be the one the file sets.

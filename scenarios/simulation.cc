@@ -1,6 +1,7 @@
 #include "naobox/scenarios/simulation.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <numbers>
 
 #include <nlohmann/json.hpp>
@@ -129,7 +130,7 @@ SimulationState Simulation::Snapshot() {
 
 void Simulation::Restore(const SimulationState& state) {
   if (!state.impl_ || state.impl_->owner != impl_.get()) {
-    throw arena::ArenaError("restore: the state was not taken from this simulation");
+    throw std::invalid_argument("restore: the state was not taken from this simulation");
   }
   impl_->arena->Restore(state.arena_);
   impl_->next_action = state.impl_->next_action;

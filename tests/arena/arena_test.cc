@@ -311,9 +311,9 @@ TEST_F(ArenaTest, SnapshotKeepsTheBlowAndTheStance) {
 
 TEST_F(ArenaTest, RestoreRefusesAForeignOrEmptyState) {
   Arena arena(GuardDef());
-  EXPECT_THROW(arena.Restore(ArenaState()), ArenaError);
+  EXPECT_THROW(arena.Restore(ArenaState()), std::invalid_argument);
   Arena stranger(GuardDef());  // the same definition, but another Model
-  EXPECT_THROW(arena.Restore(stranger.Snapshot()), ArenaError);
+  EXPECT_THROW(arena.Restore(stranger.Snapshot()), std::invalid_argument);
   EXPECT_TRUE(arena.compiled()->SharesRobotBodies());
 }
 

@@ -48,8 +48,8 @@ TEST(SnapshotTest, RestoredFightRepeatsItsReportToTheByte) {
 TEST(SnapshotTest, ASnapshotBelongsToItsSimulation) {
   const Scenario scenario = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/stand.yaml");
   Simulation a(scenario), b(scenario);
-  EXPECT_THROW(b.Restore(a.Snapshot()), arena::ArenaError);
-  EXPECT_THROW(b.Restore(SimulationState()), arena::ArenaError);
+  EXPECT_THROW(b.Restore(a.Snapshot()), std::invalid_argument);
+  EXPECT_THROW(b.Restore(SimulationState()), std::invalid_argument);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "naobox/arena/contact_ledger.h"
+#include "naobox/input/definition.h"
 #include "naobox/arena/servo.h"
 #include "naobox/robots/kinematics.h"
 #include "naobox/robots/robot_model.h"
@@ -21,10 +22,11 @@
 namespace naobox::arena {
 
 // A setup the physics cannot run (overlapping robots, a tick that is not a
-// whole number of steps, ...). what() names the field.
-class ArenaError : public std::runtime_error {
+// whole number of steps, ...), naming the definition field to blame as the
+// scenario format spells it ("robots.distance_m").
+class ArenaError : public input::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct PhysicsDef {
@@ -54,6 +56,9 @@ struct PhysicsDef {
   // ... or a joint faster than this (rad/s). Impacts back-drive joints to
   // 12-29 rad/s and they settle; the servo limit is 8.7 rad/s.
   double max_joint_speed_rad_s = 60.0;
+
+  // Each field's name in a scenario file and its range.
+  static const std::vector<input::Field<PhysicsDef>>& Fields();
 };
 
 // One boxer. Red stands at the origin facing +x; blue at (distance, 0) facing -x.
@@ -82,6 +87,14 @@ struct ArenaDef {
   // Keep every robot-robot contact point of every step in ledger().log (for
   // analysis and determinism checks; a long clinch makes it large).
   bool keep_contact_log = false;
+
+  // Torso to torso, m: closer, the robots interpenetrate in guard and
+  // explode in Bullet; farther, no strike reaches.
+  static constexpr input::Range kDistanceRange{0.26, 5.0, false, "m"};
+  // The first field out of its range, or a servo tick that is not a whole
+  // number of physics steps, as an error naming the field; nothing when the
+  // definition can run. Model::Compile checks this and the models.
+  std::optional<input::InputError> Check() const;
 };
 
 // The state of one robot after a step, in our own terms.

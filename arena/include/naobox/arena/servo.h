@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "naobox/input/definition.h"
 #include "naobox/robots/robot_model.h"
 #include "naobox/robots/trajectory.h"
 
@@ -30,6 +31,9 @@ struct ServoDef {
 
   // The common speed limit, rad/s (10 deg / 20 ms = 8.727 rad/s).
   double LimitRadPerS() const { return max_step_deg * std::numbers::pi / 180.0 / tick_s; }
+
+  // Each field's name in a scenario file and its range.
+  static const std::vector<input::Field<ServoDef>>& Fields();
 };
 
 class Servo {

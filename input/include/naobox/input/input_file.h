@@ -9,13 +9,15 @@
 #include <string>
 #include <string_view>
 
+#include "naobox/input/diagnostic.h"
+
 namespace naobox::input {
 
 // what() reads "<path>: error: <what>: <reason>", e.g.
 // "robots/x.urdf: error: URDF file: is a folder, not a file".
-class InputFileError : public std::runtime_error {
+class InputFileError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // The whole content of the regular file at `path`, at most `max_bytes` long.

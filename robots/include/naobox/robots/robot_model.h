@@ -11,14 +11,16 @@
 
 #include <Eigen/Geometry>
 
+#include "naobox/input/diagnostic.h"
+
 namespace naobox::robots {
 
 // Broken model input (missing file, malformed XML, failed validation). what()
 // reads "<file>:<line>:<column>: error: <element>: <reason>", on one line
 // (the position omitted when unknown).
-class ModelError : public std::runtime_error {
+class ModelError : public input::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 enum class ShapeType { kBox, kSphere, kCylinder };
