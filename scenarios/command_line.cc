@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 
+#include "naobox/input/diagnostic.h"
 #include "naobox/input/utf8.h"
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/runner.h"
@@ -119,10 +120,20 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
     err << error << "\n";
     return kExitBadInput;
   }
-  if (model->parsed()) return RunModelCommand(model_options, out, err);
-  if (run->parsed()) return RunRunCommand(run_options, out, err);
-  if (validate->parsed()) return RunValidateCommand(validate_options, out, err);
-  if (table->parsed()) return RunTableCommand(table_options, out, err);
+  // Bad input is the user's to fix (2); anything else that escapes a
+  // command is naobox's (3), and says so.
+  try {
+    if (model->parsed()) return RunModelCommand(model_options, out, err);
+    if (run->parsed()) return RunRunCommand(run_options, out, err);
+    if (validate->parsed()) return RunValidateCommand(validate_options, out, err);
+    if (table->parsed()) return RunTableCommand(table_options, out, err);
+  } catch (const input::InputError& e) {
+    err << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << InternalErrorMessage(e) << "\n";
+    return kExitInternal;
+  }
   return kExitBadInput;
 }
 

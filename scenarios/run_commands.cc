@@ -2,6 +2,8 @@
 #include <ostream>
 
 #include "naobox/arena/arena.h"
+#include "naobox/input/diagnostic.h"
+#include "naobox/input/utf8.h"
 #include "naobox/robots/robot_model.h"
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/runner.h"
@@ -17,9 +19,7 @@ bool Load(const std::string& path, Scenario* scenario, std::ostream& err) {
   try {
     *scenario = LoadScenario(path);
     return true;
-  } catch (const ScenarioError& e) {
-    err << e.what() << "\n";
-  } catch (const robots::ModelError& e) {
+  } catch (const input::InputError& e) {  // a scenario's, a URDF's or an input file's
     err << e.what() << "\n";
   }
   return false;
@@ -34,6 +34,13 @@ bool ParsePixels(std::string_view text, int* value) {
 }
 
 }  // namespace
+
+std::string InternalErrorMessage(const std::exception& e) {
+  return input::Printable(
+      std::string("naobox: internal error (a bug in naobox; please report it with the input that caused it): ") +
+          e.what(),
+      std::string::npos);
+}
 
 bool ToRunOptions(const RunCommandOptions& options, RunOptions* run, std::string* error) {
   run->out_dir = options.out_dir;
@@ -82,14 +89,8 @@ int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out,
   if (!Load(options.scenario_path, &scenario, err)) return kExitBadInput;
   try {
     Simulation simulation(scenario);  // builds the world: catches overlapping starts
-  } catch (const ScenarioError& e) {
-    err << e.what() << "\n";  // already located
-    return kExitBadInput;
-  } catch (const robots::ModelError& e) {
-    err << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    err << options.scenario_path << ": error: " << e.what() << "\n";
+  } catch (const input::InputError& e) {
+    err << Locate(scenario, e).what() << "\n";
     return kExitBadInput;
   }
   if (!options.quiet) {

@@ -138,12 +138,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   std::unique_ptr<Simulation> sim;
   try {
     sim = std::make_unique<Simulation>(scenario);
-  } catch (const ScenarioError& e) {
-    return bad_input(e.what());  // already located
-  } catch (const robots::ModelError& e) {
-    return bad_input(e.what());
-  } catch (const std::exception& e) {
-    return bad_input(scenario.file.string() + ": error: " + e.what());
+  } catch (const input::InputError& e) {
+    return bad_input(Locate(scenario, e).what());
   }
 
   result.out_dir = options.out_dir.empty() ? fs::path("out") / scenario.name : options.out_dir;

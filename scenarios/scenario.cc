@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "naobox/input/definition.h"
 #include "naobox/input/input_file.h"
 #include "naobox/input/utf8.h"
 #include "naobox/render/camera.h"
@@ -88,17 +89,20 @@ std::string Suggestion(std::string_view got, const std::vector<std::string>& all
 // Reads YAML nodes into typed fields, with every error located and named.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  // Records where each field it reads was set into `locations`.
+  Reader(std::string file, std::map<std::string, input::Location>* locations)
+      : file_(std::move(file)), locations_(locations) {}
 
   // `line` and `column` 0-based as in YAML::Mark; line -1 when unknown.
   [[noreturn]] void FailAt(int line, int column, const std::string& field,
                            const std::string& what) const {
-    std::ostringstream os;
-    os << file_;
-    if (line >= 0) os << ':' << line + 1 << ':' << column + 1;
-    os << ": error: " << (field.empty() ? "" : field + ": ") << what;
-    // One line whatever the file holds: control bytes (yaml-cpp quotes them) are escaped.
-    throw ScenarioError(input::Printable(os.str(), std::string::npos));
+    throw ScenarioError(At(line, column), field, what);
+  }
+  input::Location At(int line, int column) const {
+    return line >= 0 ? input::Location{file_, line + 1, column + 1} : input::Location{file_, 0, 0};
+  }
+  void Record(const std::string& field, const YAML::Node& node) const {
+    (*locations_)[field] = At(node.Mark().line, node.Mark().column);
   }
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& field,
                          const std::string& what) const {
@@ -122,7 +126,32 @@ class Reader {
              "unknown key" + Suggestion(key, allowed) + " (expected one of " + Join(allowed) + ")");
       }
       if (!seen.insert(key).second) Fail(it->first, path, "given twice");
+      Record(path, it->second);
     }
+  }
+
+  // The fields of a definition struct, each by its table entry: the type
+  // here, the range where the library checks it (ArenaDef::Check).
+  template <class Def>
+  void Fields(const YAML::Node& node, const std::string& field, const std::vector<input::Field<Def>>& fields,
+              Def* def) const {
+    RequireMap(node, field, input::FieldNames(fields));
+    for (const input::Field<Def>& f : fields) {
+      const YAML::Node v = node[f.name];
+      if (!v) continue;
+      const std::string path = Path(field, f.name);
+      if (const auto* d = std::get_if<double Def::*>(&f.member)) {
+        def->*(*d) = Number(v, path, f.range);
+      } else if (const auto* i = std::get_if<int Def::*>(&f.member)) {
+        def->*(*i) = static_cast<int>(Integer(v, path, static_cast<long long>(f.range.lo),
+                                              static_cast<long long>(f.range.hi)));
+      } else {
+        def->*std::get<bool Def::*>(f.member) = Bool(v, path);
+      }
+    }
+  }
+  double Number(const YAML::Node& node, const std::string& field, const input::Range& range) const {
+    return Number(node, field, range.lo, range.hi, range.unit, range.lo_open);
   }
 
   static std::string Path(const std::string& field, const std::string& key) {
@@ -199,11 +228,8 @@ class Reader {
 
  private:
   std::string file_;
+  std::map<std::string, input::Location>* locations_;
 };
-
-SourceLocation LocationOf(const YAML::Node& node) {
-  return {node.Mark().line + 1, node.Mark().column + 1};
-}
 
 std::filesystem::path ResolveUrdf(const Reader& reader, const YAML::Node& node,
                                   const std::string& field, const std::string& written,
@@ -266,13 +292,15 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   try {
     text = input::ReadInputFile(file, kMaxScenarioBytes, "scenario file");
   } catch (const input::InputFileError& e) {
-    throw ScenarioError(e.what());
+    throw ScenarioError(e);
   }
   return ParseScenario(text, file);
 }
 
 Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& file) {
-  const Reader r(file.string());
+  Scenario s;
+  s.file = file;
+  const Reader r(file.string(), &s.locations);
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -286,9 +314,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   }
   r.RequireMap(root, "", {"name", "description", "duration_s", "seed", "physics", "servo", "robots",
                           "actions", "output"});
-
-  Scenario s;
-  s.file = file;
+  r.Record("", root);
   if (!root["name"]) r.Fail(root, "name", "required (it names the output folder)");
   s.name = r.String(root["name"], "name");
   if (s.name.size() > kMaxNameLength) {
@@ -305,46 +331,19 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   if (root["duration_s"]) s.duration_s = r.Number(root["duration_s"], "duration_s", 0.0, 600.0, "s", true);
   if (root["seed"]) s.seed = r.Integer(root["seed"], "seed", 0, 4294967295LL);
 
-  if (const YAML::Node n = root["physics"]) {
-    r.RequireMap(n, "physics", {"step_s", "solver_iterations", "impact_solver_iterations", "gravity_m_s2",
-                                "friction", "restitution", "contact_stiffness_n_m", "contact_damping_n_s_m",
-                                "max_link_speed_m_s", "max_joint_speed_rad_s"});
-    arena::PhysicsDef& p = s.physics;
-    if (n["step_s"]) p.step_s = r.Number(n["step_s"], "physics.step_s", 1e-4, 0.01, "s");
-    if (n["solver_iterations"]) p.solver_iterations = static_cast<int>(r.Integer(n["solver_iterations"], "physics.solver_iterations", 1, 200));
-    if (n["impact_solver_iterations"]) p.impact_solver_iterations = static_cast<int>(r.Integer(n["impact_solver_iterations"], "physics.impact_solver_iterations", 1, 500));
-    if (n["contact_stiffness_n_m"]) p.contact_stiffness_n_m = r.Number(n["contact_stiffness_n_m"], "physics.contact_stiffness_n_m", 1e3, 1e9, "N/m");
-    if (n["contact_damping_n_s_m"]) p.contact_damping_n_s_m = r.Number(n["contact_damping_n_s_m"], "physics.contact_damping_n_s_m", 1e2, 1e8, "N s/m");
-    if (n["gravity_m_s2"]) p.gravity_m_s2 = r.Number(n["gravity_m_s2"], "physics.gravity_m_s2", 0.0, 30.0, "m/s^2");
-    if (n["friction"]) p.friction = r.Number(n["friction"], "physics.friction", 0.0, 5.0, "");
-    if (n["restitution"]) p.restitution = r.Number(n["restitution"], "physics.restitution", 0.0, 1.0, "");
-    if (n["max_link_speed_m_s"]) p.max_link_speed_m_s = r.Number(n["max_link_speed_m_s"], "physics.max_link_speed_m_s", 0.0, 1000.0, "m/s", true);
-    if (n["max_joint_speed_rad_s"]) p.max_joint_speed_rad_s = r.Number(n["max_joint_speed_rad_s"], "physics.max_joint_speed_rad_s", 0.0, 1000.0, "rad/s", true);
-  }
-  if (const YAML::Node n = root["servo"]) {
-    r.RequireMap(n, "servo", {"tick_s", "max_step_deg", "use_urdf_velocity_limits",
-                              "tracking_time_constant_s", "effort_scale"});
-    arena::ServoDef& v = s.servo;
-    if (n["tick_s"]) v.tick_s = r.Number(n["tick_s"], "servo.tick_s", 0.001, 0.1, "s");
-    if (n["max_step_deg"]) v.max_step_deg = r.Number(n["max_step_deg"], "servo.max_step_deg", 0.0, 90.0, "deg", true);
-    if (n["use_urdf_velocity_limits"]) v.use_urdf_velocity_limits = r.Bool(n["use_urdf_velocity_limits"], "servo.use_urdf_velocity_limits");
-    if (n["tracking_time_constant_s"]) v.tracking_time_constant_s = r.Number(n["tracking_time_constant_s"], "servo.tracking_time_constant_s", 0.001, 1.0, "s");
-    if (n["effort_scale"]) v.effort_scale = r.Number(n["effort_scale"], "servo.effort_scale", 0.0, 10.0, "");
+  if (const YAML::Node n = root["physics"]) r.Fields(n, "physics", arena::PhysicsDef::Fields(), &s.physics);
+  if (const YAML::Node n = root["servo"]) r.Fields(n, "servo", arena::ServoDef::Fields(), &s.servo);
+  if (root["robots"] && root["robots"].IsMap() && root["robots"]["distance_m"]) {
+    s.distance_m = r.Number(root["robots"]["distance_m"], "robots.distance_m", arena::ArenaDef::kDistanceRange);
   }
   {
-    // Checked once both are known: either may be the one the file sets.
-    const double ratio = s.servo.tick_s / s.physics.step_s;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
-      const bool has_tick = root["servo"] && root["servo"]["tick_s"];
-      const bool has_step = root["physics"] && root["physics"]["step_s"];
-      const std::string why = "the servo tick (" + std::to_string(s.servo.tick_s) +
-                              " s) must be a whole number of physics steps (" +
-                              std::to_string(s.physics.step_s) + " s)";
-      if (has_tick || !has_step) {
-        r.Fail(has_tick ? root["servo"]["tick_s"] : root, "servo.tick_s", why);
-      }
-      r.Fail(root["physics"]["step_s"], "physics.step_s", why);
-    }
+    // What only the combination can tell (a tick that is not a whole number
+    // of steps), checked where the arena checks it.
+    arena::ArenaDef def;
+    def.physics = s.physics;
+    def.servo = s.servo;
+    def.distance_m = s.distance_m;
+    if (const std::optional<input::InputError> e = def.Check()) throw Locate(s, *e);
   }
   if (std::llround(s.duration_s / s.physics.step_s) < 1) {
     r.Fail(root["duration_s"] ? root["duration_s"] : root, "duration_s",
@@ -353,7 +352,6 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   }
 
   // Robots: models are loaded here so that joint names can be checked.
-  std::vector<robots::RobotModel> models;
   for (int i = 0; i < 2; ++i) {
     s.robots[i].urdf_field = "robots/nao/nao.urdf";
     s.robots[i].urdf = ProjectDir() / s.robots[i].urdf_field;
@@ -361,7 +359,6 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   YAML::Node robot_nodes[2];
   if (const YAML::Node n = root["robots"]) {
     r.RequireMap(n, "robots", {"distance_m", "red", "blue"});
-    if (n["distance_m"]) s.distance_m = r.Number(n["distance_m"], "robots.distance_m", 0.26, 5.0, "m");
     for (int i = 0; i < 2; ++i) {
       const std::string field = std::string("robots.") + kRobotNames[i];
       const YAML::Node rn = n[kRobotNames[i]];
@@ -369,7 +366,6 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       robot_nodes[i] = rn;
       r.RequireMap(rn, field, {"urdf", "pose", "joints_deg"});
       RobotSpec& spec = s.robots[i];
-      spec.location = LocationOf(rn);
       if (rn["urdf"]) {
         spec.urdf_field = r.String(rn["urdf"], field + ".urdf");
         spec.urdf = ResolveUrdf(r, rn["urdf"], field + ".urdf", spec.urdf_field, file);
@@ -378,10 +374,14 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     }
   }
   for (int i = 0; i < 2; ++i) {
-    // A broken model is reported at both places: the scenario's field, then the URDF's own.
-    try {
-      models.push_back(robots::RobotModel::LoadFile(s.robots[i].urdf));
-    } catch (const robots::ModelError& e) {
+    // One parse per file: both robots share a model from the same URDF.
+    if (i == 1 && s.robots[1].urdf == s.robots[0].urdf) {
+      s.robots[1].model = s.robots[0].model;
+    } else {
+      // A broken model is reported at both places: the scenario's field, then the URDF's own.
+      try {
+        s.robots[i].model = std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(s.robots[i].urdf));
+      } catch (const robots::ModelError& e) {
       const std::string field = std::string("robots.") + kRobotNames[i] + ".urdf";
       const YAML::Node& rn = robot_nodes[i];
       const YAML::Node where = rn && rn["urdf"] ? rn["urdf"] : (rn ? rn : root);
@@ -392,10 +392,11 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
         urdf_message.replace(at, kErrorTag.size(), ": ");
       }
       r.Fail(where, field, "the model cannot be used: " + urdf_message);
+      }
     }
     if (robot_nodes[i] && robot_nodes[i]["joints_deg"]) {
       ReadJointsDeg(r, robot_nodes[i]["joints_deg"], std::string("robots.") + kRobotNames[i] + ".joints_deg",
-                    models.back(), &s.robots[i].joints_deg);
+                    *s.robots[i].model, &s.robots[i].joints_deg);
     }
   }
 
@@ -413,10 +414,10 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     for (size_t i = 0; i < n.size(); ++i) {
       const YAML::Node an = n[i];
       const std::string field = "actions[" + std::to_string(i) + "]";
+      r.Record(field, an);
       r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "punch", "step_strike", "kick"});
       Action a;
       a.index = static_cast<int>(i);
-      a.location = LocationOf(an);
       if (!an["at_s"]) r.Fail(an, field + ".at_s", "required: when the action starts, in s");
       a.at_s = r.Number(an["at_s"], field + ".at_s", 0.0, s.duration_s, "s");
       if (a.at_s >= s.duration_s) {
@@ -439,7 +440,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       }
       last_step[a.robot] = step;
       last_index[a.robot] = a.index;
-      const robots::RobotModel& model = models[static_cast<size_t>(a.robot)];
+      const robots::RobotModel& model = *s.robots[a.robot].model;
 
       int kinds = 0;
       for (const char* k : {"pose", "punch", "step_strike", "kick"}) kinds += an[k] ? 1 : 0;
@@ -514,6 +515,27 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     r.Fail(root["output"] ? root["output"] : root, "output", why);
   }
   return s;
+}
+
+ScenarioError Locate(const Scenario& scenario, const input::InputError& error) {
+  if (error.located()) return ScenarioError(error);
+  const std::vector<std::string>& fields = error.fields();
+  for (const std::string& f : fields) {
+    if (const auto it = scenario.locations.find(f); it != scenario.locations.end()) {
+      return ScenarioError(error.At(it->second, f));
+    }
+  }
+  // None is set in the file (a default is to blame): the enclosing mapping.
+  const std::string blamed = error.field();
+  std::string parent = blamed;
+  while (!parent.empty()) {
+    const size_t cut = parent.find_last_of(".[");
+    parent.resize(cut == std::string::npos ? 0 : cut);
+    if (const auto it = scenario.locations.find(parent); it != scenario.locations.end()) {
+      return ScenarioError(error.At(it->second, blamed));
+    }
+  }
+  return ScenarioError(error.At({scenario.file.string(), 0, 0}, blamed));
 }
 
 }  // namespace naobox::scenarios

@@ -35,7 +35,7 @@ Eigen::VectorXd StartPose(const robots::RobotModel& model, const RobotSpec& spec
 
 struct Simulation::Impl {
   Scenario scenario;
-  std::vector<std::unique_ptr<robots::RobotModel>> models;
+  std::vector<std::shared_ptr<const robots::RobotModel>> models;  // shared with the Scenario
   std::unique_ptr<arena::Arena> arena;
   size_t next_action = 0;
   std::int64_t total_steps = 0;
@@ -85,21 +85,30 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
   def.servo = scenario.servo;
   def.distance_m = scenario.distance_m;
   for (int r = 0; r < 2; ++r) {
-    m.models.push_back(std::make_unique<robots::RobotModel>(
-        robots::RobotModel::LoadFile(scenario.robots[r].urdf)));
-    def.boxers[static_cast<size_t>(r)] = {m.models.back().get(), kRobotNames[r],
-                                          StartPose(*m.models.back(), scenario.robots[r])};
+    std::shared_ptr<const robots::RobotModel> model = scenario.robots[r].model;
+    if (!model) {
+      model = r == 1 && scenario.robots[1].urdf == scenario.robots[0].urdf
+                  ? m.models[0]
+                  : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(scenario.robots[r].urdf));
+    }
+    m.models.push_back(model);
+    def.boxers[static_cast<size_t>(r)] = {model.get(), kRobotNames[r], StartPose(*model, scenario.robots[r])};
   }
-  m.arena = std::make_unique<arena::Arena>(def);
+  // The arena knows fields, not files: its errors are placed in the scenario.
+  try {
+    m.arena = std::make_unique<arena::Arena>(def);
+  } catch (const input::InputError& e) {
+    throw Locate(scenario, e);
+  }
   // A punch that cannot be planned even from the start (a target out of
   // reach) is bad input, reported at the action before anything runs.
   for (const Action& action : scenario.actions) {
     if (action.kind != Action::Kind::kPunch) continue;
     if (const std::optional<planner::PunchPlan> refused = CheckPunchAction(action, *m.arena)) {
-      throw ScenarioError(scenario.file.string() + ":" + std::to_string(action.location.line) + ":" +
-                          std::to_string(action.location.column) + ": error: actions[" +
-                          std::to_string(action.index) + "].punch: " + refused->message +
-                          " (from the start poses; move the robots closer with robots.distance_m)");
+      throw Locate(scenario, input::InputError("actions[" + std::to_string(action.index) + "].punch",
+                                               refused->message +
+                                                   " (from the start poses; move the robots closer with "
+                                                   "robots.distance_m)"));
     }
   }
   m.total_steps = std::llround(scenario.duration_s / scenario.physics.step_s);

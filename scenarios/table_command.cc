@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "naobox/input/diagnostic.h"
 #include "naobox/robots/robot_model.h"
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/scenario.h"
@@ -59,7 +60,7 @@ int RunTableCommand(const TableCommandOptions& options, std::ostream& out, std::
       const arena::Arena& a = simulation.arena();
       m.max_speed_ratio = std::max(a.stats(0).max_speed_ratio, a.stats(1).max_speed_ratio);
       measured.push_back(m);
-    } catch (const std::exception& e) {
+    } catch (const input::InputError& e) {
       err << e.what() << "\n";
       return kExitBadInput;
     }

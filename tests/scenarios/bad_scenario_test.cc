@@ -11,7 +11,9 @@
 
 #include "../label_name.h"
 #include "../robots/bad_urdf_cases.h"
+#include "naobox/input/diagnostic.h"
 #include "naobox/scenarios/commands.h"
+#include "naobox/scenarios/scenario.h"
 
 namespace naobox::scenarios {
 namespace {
@@ -73,7 +75,7 @@ std::vector<BadScenario> Cases() {
       {"nan friction", "name: x\nphysics: {friction: .nan}\n", 2,
        "physics.friction: must be a finite"},
       {"tick not a multiple of the step", "name: x\nservo: {tick_s: 0.0205}\n", 2,
-       "servo.tick_s: the servo tick (0.020500 s) must be a whole number of physics steps"},
+       "servo.tick_s: the servo tick (0.0205 s) must be a whole number of physics steps"},
       {"zero servo step", "name: x\nservo: {max_step_deg: 0}\n", 2,
        "servo.max_step_deg: must be in (0, 90]"},
       {"bool that is not", "name: x\nservo: {use_urdf_velocity_limits: maybe}\n", 2,
@@ -137,8 +139,8 @@ std::vector<BadScenario> Cases() {
        "name: x\nactions:\n  - at_s: 0.1\n    robot: red\n    kick: {limb: RArm}\n", 5,
        "actions[0].kick.limb: unknown limb 'RArm'"},
       {"step not dividing the default tick", "name: x\nphysics: {step_s: 0.003}\n", 2,
-       "physics.step_s: the servo tick (0.020000 s) must be a whole number of physics steps "
-       "(0.003000 s)"},
+       "physics.step_s: the servo tick (0.02 s) must be a whole number of physics steps "
+       "(0.003 s)"},
       {"mimic joint set directly",
        "name: x\nrobots:\n  red:\n    joints_deg: {RHipYawPitch: -10}\n", 4,
        "robots.red.joints_deg.RHipYawPitch: follows LHipYawPitch"},
@@ -378,8 +380,28 @@ TEST_F(BadInputTest, OverlappingStartPosesAreBadInput) {
   options.scenario_path = (dir_ / "case.yaml").string();
   options.out_dir = (dir_ / "out").string();
   EXPECT_EQ(RunRunCommand(options, o, e), kExitBadInput);
-  EXPECT_NE(e.str().find("robots overlap at the start"), std::string::npos) << e.str();
+  // The arena knows the fields to blame; the message places them in the file.
+  EXPECT_NE(e.str().find("case.yaml:3:15: error: robots.distance_m: the robots overlap at the start"),
+            std::string::npos)
+      << e.str();
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(BadInputTest, AnArenaErrorIsPlacedAtTheFirstFieldTheFileSets) {
+  // The distance is the default: the start pose the file sets is to blame.
+  std::ofstream(dir_ / "case.yaml") << "name: x\nrobots:\n  red: {pose: zero}\n";
+  const Scenario scenario = LoadScenario(dir_ / "case.yaml");
+  const std::string file = (dir_ / "case.yaml").string();
+  const input::InputError overlap(std::vector<std::string>{"robots.distance_m", "robots.red.pose"}, "overlap");
+  EXPECT_EQ(std::string(Locate(scenario, overlap).what()), file + ":3:15: error: robots.red.pose: overlap");
+  // Nothing of it set: the nearest enclosing mapping the file has, else the file.
+  const input::InputError tick("robots.blue.pose", "why");
+  EXPECT_EQ(std::string(Locate(scenario, tick).what()), file + ":3:3: error: robots.blue.pose: why");
+  const input::InputError servo("servo.tick_s", "why");
+  EXPECT_EQ(std::string(Locate(scenario, servo).what()), file + ":1:1: error: servo.tick_s: why");
+  // Already located: unchanged.
+  const input::InputError located(input::Location{"a.urdf", 4, 2}, "joint", "why");
+  EXPECT_EQ(std::string(Locate(scenario, located).what()), "a.urdf:4:2: error: joint: why");
 }
 
 TEST_F(BadInputTest, UnwritableOutputFolderFailsBeforeTheRun) {

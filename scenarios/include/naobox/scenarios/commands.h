@@ -1,8 +1,10 @@
 // The naobox subcommands, callable from main() and from tests. Each returns
-// the process exit status: 0 success, 1 run failure, 2 bad input.
+// the process exit status: 0 success, 1 run failure, 2 bad input, 3 an
+// internal error (a bug in naobox, not in the input).
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -12,6 +14,11 @@ namespace naobox::scenarios {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailure = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+// "naobox: internal error (a bug in naobox; please report it with the
+// input that caused it): <what>", on one line.
+std::string InternalErrorMessage(const std::exception& e);
 
 struct ModelCommandOptions {
   std::string urdf_path;

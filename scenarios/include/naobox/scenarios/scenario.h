@@ -4,25 +4,23 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "naobox/arena/arena.h"
+#include "naobox/input/diagnostic.h"
+#include "naobox/robots/robot_model.h"
 
 namespace naobox::scenarios {
 
-// Bad scenario input. what() reads "<file>:<line>:<column>: error: <field>: <reason>".
-class ScenarioError : public std::runtime_error {
+// Bad scenario input, located. what() reads "<file>:<line>:<column>: error: <field>: <reason>".
+class ScenarioError : public input::InputError {
  public:
-  using std::runtime_error::runtime_error;
-};
-
-// Where a value came from in the file (1-based; 0 when not from the file).
-struct SourceLocation {
-  int line = 0;
-  int column = 0;
+  using input::InputError::InputError;
+  explicit ScenarioError(const input::InputError& e) : input::InputError(e) {}
 };
 
 struct RobotSpec {
@@ -30,7 +28,9 @@ struct RobotSpec {
   std::string urdf_field;      // as written, for messages
   std::string pose = "guard";  // start pose name
   std::map<std::string, double> joints_deg;  // start overrides by joint name, degrees
-  SourceLocation location;
+  // Loaded once by the reader, shared by both robots when their URDF is the
+  // same file; null in a hand-made Scenario (the Simulation loads it then).
+  std::shared_ptr<const robots::RobotModel> model;
 };
 
 struct PoseAction {
@@ -73,7 +73,6 @@ struct Action {
   StepStrikeAction step_strike;
   KickAction kick;
   int index = 0;  // position in the actions list, for messages ("actions[3]")
-  SourceLocation location;
 };
 
 struct OutputSpec {
@@ -106,7 +105,15 @@ struct Scenario {
   RobotSpec robots[2];
   std::vector<Action> actions;
   OutputSpec output;
+  // Where each field was set in the file, by its path ("robots.distance_m",
+  // "actions[2].punch"; "" the document): for errors found after reading.
+  std::map<std::string, input::Location> locations;
 };
+
+// `error` (from a library that knows fields, not files) placed in the
+// scenario's file: at the first of its fields the file sets, else at the
+// nearest enclosing field it sets, else at the file.
+ScenarioError Locate(const Scenario& scenario, const input::InputError& error);
 
 // The names used in scenario files.
 inline constexpr const char* kRobotNames[2] = {"red", "blue"};
