@@ -650,9 +650,13 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
 }
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
-    throw std::runtime_error("OSMesa renderer: image size " + std::to_string(options.width) + "x" +
-                             std::to_string(options.height) + " out of range (16..8192 per side)");
+  for (int side : {options.width, options.height}) {
+    if (side < kMinImageSide || side > kMaxImageSide) {
+      throw std::runtime_error("OSMesa renderer: image size " + std::to_string(options.width) + "x" +
+                                  std::to_string(options.height) + " out of range (" +
+                                  std::to_string(kMinImageSide) + ".." + std::to_string(kMaxImageSide) +
+                                  " per side)");
+    }
   }
   if (options.msaa_samples < 0) {
     throw std::runtime_error("OSMesa renderer: msaa_samples must be >= 0");

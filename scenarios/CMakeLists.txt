@@ -1,8 +1,8 @@
 naobox_module(scenarios
   SOURCES model_command.cc scenario.cc names.cc simulation.cc strikes.cc runner.cc scene_builder.cc timeseries.cc
           run_commands.cc table_command.cc output_folder.cc command_line.cc
-  PUBLIC_DEPS naobox::robots naobox::arena
-  PRIVATE_DEPS naobox::input naobox::planner naobox::render yaml-cpp nlohmann_json::nlohmann_json
+  PUBLIC_DEPS naobox::input naobox::robots naobox::planner naobox::arena
+  PRIVATE_DEPS naobox::render yaml-cpp nlohmann_json::nlohmann_json
                CLI11::CLI11)
 # Relative URDF paths in scenarios fall back to the project's bundled models.
 target_compile_definitions(naobox_scenarios PRIVATE NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "naobox/input/diagnostic.h"
+#include "naobox/render/renderer.h"
 #include "naobox/input/utf8.h"
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/runner.h"
@@ -59,7 +60,8 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   run->add_flag("--no-frames", run_options.no_frames,
                 "do not render frames (physics and report only)");
   CLI::Option* fps_option = run->add_option(
-      "--fps", fps, "frames per simulated second, 1 to 240 (default: the scenario's, 30)");
+      "--fps", fps, "frames per simulated second, " + std::to_string(render::kMinFps) + " to " +
+          std::to_string(render::kMaxFps) + " (default: the scenario's, 30)");
   run->add_option("--size", run_options.size,
                   "frame size WIDTHxHEIGHT (default: the scenario's, 640x480)");
   run->add_option("--camera", run_options.camera,

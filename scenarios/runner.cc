@@ -110,14 +110,19 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   OutputSpec out = scenario.output;
   if (options.frames) out.frames = *options.frames;
   if (options.fps) {
-    if (*options.fps < 1 || *options.fps > 240)
-      return bad_input("naobox run: error: --fps: must be in [1, 240]");
+    if (*options.fps < render::kMinFps || *options.fps > render::kMaxFps) {
+      return bad_input("naobox run: error: --fps: must be in [" + std::to_string(render::kMinFps) + ", " +
+                       std::to_string(render::kMaxFps) + "]");
+    }
     out.fps = *options.fps;
   }
   if (options.width) out.width = *options.width;
   if (options.height) out.height = *options.height;
-  if (out.width < 16 || out.width > 4096 || out.height < 16 || out.height > 4096) {
-    return bad_input("naobox run: error: --size: width and height must be in [16, 4096] pixels");
+  auto side_ok = [](int side) { return side >= render::kMinImageSide && side <= render::kMaxImageSide; };
+  if (!side_ok(out.width) || !side_ok(out.height)) {
+    return bad_input("naobox run: error: --size: width and height must be in [" +
+                     std::to_string(render::kMinImageSide) + ", " + std::to_string(render::kMaxImageSide) +
+                     "] pixels");
   }
   if (options.camera) {
     if (!render::ParseCameraPreset(*options.camera)) {

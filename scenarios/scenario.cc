@@ -12,6 +12,7 @@
 #include "naobox/input/input_file.h"
 #include "naobox/input/utf8.h"
 #include "naobox/render/camera.h"
+#include "naobox/render/renderer.h"
 #include "naobox/robots/poses.h"
 #include "naobox/robots/robot_model.h"
 #include "naobox/scenarios/names.h"
@@ -283,6 +284,18 @@ void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& f
   }
 }
 
+// The keys a punch and a step-and-strike share, into the planner's request.
+void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string& field,
+                      planner::PunchRequest* request) {
+  if (node["limb"]) robots::ParseLimbName(r.Choice(node["limb"], field + ".limb", "limb", PunchLimbNames()), &request->limb);
+  if (node["target"]) planner::ParseTarget(r.Choice(node["target"], field + ".target", "target", TargetNames()), &request->target);
+  if (node["planner"]) {
+    planner::ParsePlanner(r.Choice(node["planner"], field + ".planner", "planner", PlannerNames()), &request->planner);
+  }
+  if (node["timing"]) planner::ParseTiming(r.Choice(node["timing"], field + ".timing", "timing", TimingNames()), &request->timing);
+  if (node["retract"]) request->retract = r.Bool(node["retract"], field + ".retract");
+}
+
 }  // namespace
 
 std::filesystem::path ProjectDir() { return std::filesystem::path(NAOBOX_SOURCE_DIR); }
@@ -459,31 +472,37 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
         a.kind = Action::Kind::kPunch;
         const std::string pf = field + ".punch";
         r.RequireMap(p, pf, {"limb", "target", "planner", "timing", "retract"});
-        if (p["limb"]) a.punch.limb = r.Choice(p["limb"], pf + ".limb", "limb", PunchLimbNames());
-        if (p["target"]) a.punch.target = r.Choice(p["target"], pf + ".target", "target", TargetNames());
-        if (p["planner"]) a.punch.planner = r.Choice(p["planner"], pf + ".planner", "planner", PlannerNames());
-        if (p["timing"]) a.punch.timing = r.Choice(p["timing"], pf + ".timing", "timing", TimingNames());
-        if (p["retract"]) a.punch.retract = r.Bool(p["retract"], pf + ".retract");
+        ReadPunchRequest(r, p, pf, &a.punch.request);
       } else if (const YAML::Node ss_node = an["step_strike"]) {
         a.kind = Action::Kind::kStepStrike;
         const std::string pf = field + ".step_strike";
         r.RequireMap(ss_node, pf, {"limb", "target", "step_m", "lead", "planner", "timing", "retract"});
         StepStrikeAction& ss = a.step_strike;
-        if (ss_node["limb"]) ss.limb = r.Choice(ss_node["limb"], pf + ".limb", "limb", PunchLimbNames());
-        if (ss_node["target"]) ss.target = r.Choice(ss_node["target"], pf + ".target", "target", TargetNames());
-        if (ss_node["step_m"]) ss.step_m = r.Number(ss_node["step_m"], pf + ".step_m", 0.0, 0.1, "m");
-        if (ss_node["lead"]) ss.lead = r.Choice(ss_node["lead"], pf + ".lead", "lead", {"same", "opposite"});
-        if (ss_node["planner"]) ss.planner = r.Choice(ss_node["planner"], pf + ".planner", "planner", PlannerNames());
-        if (ss_node["timing"]) ss.timing = r.Choice(ss_node["timing"], pf + ".timing", "timing", TimingNames());
-        if (ss_node["retract"]) ss.retract = r.Bool(ss_node["retract"], pf + ".retract");
+        ReadPunchRequest(r, ss_node, pf, &ss.punch);
+        if (ss_node["step_m"]) ss.step.step_m = r.Number(ss_node["step_m"], pf + ".step_m", 0.0, 0.1, "m");
+        if (ss_node["lead"]) ss.lead_same = r.Choice(ss_node["lead"], pf + ".lead", "lead", {"same", "opposite"}) == "same";
+        // lead 'opposite': the right hand punches as the left foot steps (a cross).
+        const bool right_hand = ss.punch.limb == robots::LimbId::kRArm;
+        ss.step.stepping = ss.lead_same == right_hand ? planner::Side::kRight : planner::Side::kLeft;
       } else if (const YAML::Node kick_node = an["kick"]) {
         a.kind = Action::Kind::kKick;
         const std::string pf = field + ".kick";
         r.RequireMap(kick_node, pf, {"limb", "target", "timing", "retract"});
-        if (kick_node["limb"]) a.kick.limb = r.Choice(kick_node["limb"], pf + ".limb", "limb", KickLimbNames());
-        if (kick_node["target"]) a.kick.target = r.Choice(kick_node["target"], pf + ".target", "target", TargetNames());
-        if (kick_node["timing"]) a.kick.timing = r.Choice(kick_node["timing"], pf + ".timing", "timing", TimingNames());
-        if (kick_node["retract"]) a.kick.retract = r.Bool(kick_node["retract"], pf + ".retract");
+        KickAction& kick = a.kick;
+        if (kick_node["limb"]) {
+          kick.kick.kicking = r.Choice(kick_node["limb"], pf + ".limb", "limb", KickLimbNames()) == "LLeg"
+                                  ? planner::Side::kLeft
+                                  : planner::Side::kRight;
+        }
+        if (kick_node["target"]) {
+          planner::ParseTarget(r.Choice(kick_node["target"], pf + ".target", "target", TargetNames()), &kick.target);
+        }
+        if (kick_node["timing"]) {
+          planner::Timing timing = planner::Timing::kBezier;
+          planner::ParseTiming(r.Choice(kick_node["timing"], pf + ".timing", "timing", TimingNames()), &timing);
+          kick.kick.fast_end = timing != planner::Timing::kNone;
+        }
+        if (kick_node["retract"]) kick.retract = r.Bool(kick_node["retract"], pf + ".retract");
       }
       s.actions.push_back(a);
     }
@@ -493,9 +512,13 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     r.RequireMap(n, "output", {"frames", "fps", "width", "height", "camera", "timeseries"});
     OutputSpec& o = s.output;
     if (n["frames"]) o.frames = r.Bool(n["frames"], "output.frames");
-    if (n["fps"]) o.fps = static_cast<int>(r.Integer(n["fps"], "output.fps", 1, 240));
-    if (n["width"]) o.width = static_cast<int>(r.Integer(n["width"], "output.width", 16, 4096));
-    if (n["height"]) o.height = static_cast<int>(r.Integer(n["height"], "output.height", 16, 4096));
+    if (n["fps"]) o.fps = static_cast<int>(r.Integer(n["fps"], "output.fps", render::kMinFps, render::kMaxFps));
+    auto side = [&](const char* key) {
+      return static_cast<int>(r.Integer(n[key], std::string("output.") + key, render::kMinImageSide,
+                                        render::kMaxImageSide));
+    };
+    if (n["width"]) o.width = side("width");
+    if (n["height"]) o.height = side("height");
     if (n["camera"]) o.camera = r.Choice(n["camera"], "output.camera", "camera", CameraNames());
     if (const YAML::Node t = n["timeseries"]) {
       // true (the summary), false, or full.

@@ -29,6 +29,16 @@ void RecordPlan(const planner::PunchPlan& plan, StrikeRecord* record) {
   record->note = plan.message;
 }
 
+// The names and ids of what a punch request strikes with, for the record.
+void Name(const planner::PunchRequest& request, StrikeRecord* record) {
+  record->limb_id = request.limb;
+  record->target_id = request.target;
+  record->limb = robots::LimbName(request.limb);
+  record->target = planner::TargetName(request.target);
+  record->planner = planner::PathPlannerName(request.planner);
+  record->timing = planner::TimingName(request.timing);
+}
+
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
 
@@ -66,15 +76,10 @@ PunchSetup SetUpPunch(const Action& action, const arena::Arena& arena) {
   const int r = action.robot;
   PunchSetup setup;
   planner::PunchRequest& request = setup.request;
-  const PunchAction& p = action.punch;
-  robots::ParseLimbName(p.limb, &request.limb);
-  planner::ParseTarget(p.target, &request.target);
-  planner::ParsePlanner(p.planner, &request.planner);
-  planner::ParseTiming(p.timing, &request.timing);
+  request = action.punch.request;
   request.tick_s = arena.def().servo.tick_s;
   request.max_step_deg = arena.def().servo.max_step_deg;
   request.speed_limit_rad_s = arena.servo(r).limit_rad_s();
-  request.retract = p.retract;
   const arena::RobotState& them = arena.state(1 - r);
   setup.opponent = {&arena.model(1 - r), them.X_WB, them.q};
   return setup;
@@ -103,13 +108,8 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   const robots::RobotModel& model = arena->model(r);
   const arena::RobotState& me = arena->state(r);
   const double tick = arena->def().servo.tick_s;
-  robots::LimbId limb = robots::LimbId::kRArm;
-  robots::ParseLimbName(ss.limb, &limb);
-  // lead 'opposite': the right hand punches as the left foot steps (a cross).
-  const bool right_hand = limb == robots::LimbId::kRArm;
-  planner::StepDef step;
-  step.stepping = (ss.lead == "same") == right_hand ? planner::Side::kRight : planner::Side::kLeft;
-  step.step_m = ss.step_m;
+  const robots::LimbId limb = ss.punch.limb;
+  planner::StepDef step = ss.step;
   step.tick_s = tick;
   step.max_step_deg = arena->def().servo.max_step_deg;
   step.speed_limit_rad_s = arena->servo(r).limit_rad_s();
@@ -124,15 +124,10 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   // middle of the transfer): the body moves on while the arm strikes, and it
   // is at contact that the path must clear the guard. The punch starts its
   // own time to contact earlier.
-  planner::PunchRequest request;
-  request.limb = limb;
-  planner::ParseTarget(ss.target, &request.target);
-  planner::ParsePlanner(ss.planner, &request.planner);
-  planner::ParseTiming(ss.timing, &request.timing);
+  planner::PunchRequest request = ss.punch;
   request.tick_s = tick;
   request.max_step_deg = arena->def().servo.max_step_deg;
   request.speed_limit_rad_s = arena->servo(r).limit_rad_s();
-  request.retract = ss.retract;
   const arena::RobotState& them = arena->state(1 - r);
   const planner::OpponentGeometry opponent{&arena->model(1 - r), them.X_WB, them.q};
   const double t_contact = 0.5 * (step_plan.transfer_start_s + step_plan.transfer_end_s);
@@ -176,17 +171,13 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
   const arena::RobotState& me = arena->state(r);
   const arena::RobotState& them = arena->state(1 - r);
   const robots::RobotModel& opponent = arena->model(1 - r);
-  planner::KickDef kick;
-  kick.kicking = action.kick.limb == "LLeg" ? planner::Side::kLeft : planner::Side::kRight;
-  kick.fast_end = action.kick.timing != "none";
+  planner::KickDef kick = action.kick.kick;
   kick.tick_s = arena->def().servo.tick_s;
   kick.max_step_deg = arena->def().servo.max_step_deg;
   kick.speed_limit_rad_s = arena->servo(r).limit_rad_s();
   // The target's near face: its collision shapes' closest extent along the
   // attacker's forward direction.
-  planner::Target target = planner::Target::kTorso;
-  planner::ParseTarget(action.kick.target, &target);
-  const int target_link = planner::TargetLink(opponent, target);
+  const int target_link = planner::TargetLink(opponent, action.kick.target);
   Eigen::Vector3d forward = me.X_WB.linear().col(0);
   forward.z() = 0;
   if (forward.norm() < 0.5) {  // the kicker is down (torso past 60 deg from upright)
@@ -233,10 +224,7 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
   switch (action.kind) {
     case Action::Kind::kPunch: {
       record.kind = "punch";
-      record.limb = action.punch.limb;
-      record.target = action.punch.target;
-      record.planner = action.punch.planner;
-      record.timing = action.punch.timing;
+      Name(action.punch.request, &record);
       const planner::PunchPlan plan = PlanPunchAction(action, *arena);
       RecordPlan(plan, &record);
       if (plan.ok() && !plan.trajectory.empty()) {
@@ -253,17 +241,16 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
     }
     case Action::Kind::kStepStrike:
       record.kind = "step_strike";
-      record.limb = action.step_strike.limb;
-      record.target = action.step_strike.target;
-      record.planner = action.step_strike.planner;
-      record.timing = action.step_strike.timing;
+      Name(action.step_strike.punch, &record);
       StartStepStrike(action, arena, &record);
       break;
     case Action::Kind::kKick:
       record.kind = "kick";
-      record.limb = action.kick.limb;
-      record.target = action.kick.target;
-      record.timing = action.kick.timing;
+      record.limb_id = action.kick.kick.kicking == planner::Side::kLeft ? robots::LimbId::kLLeg : robots::LimbId::kRLeg;
+      record.target_id = action.kick.target;
+      record.limb = robots::LimbName(record.limb_id);
+      record.target = planner::TargetName(record.target_id);
+      record.timing = planner::TimingName(action.kick.kick.fast_end ? planner::Timing::kBezier : planner::Timing::kNone);
       StartKick(action, arena, &record);
       break;
     case Action::Kind::kPose:
@@ -326,16 +313,14 @@ void StrikeTracker::Update(arena::Arena* arena_ptr) {
       if (s.contact || !s.planned) continue;
       if (hit.t_start_s + 1e-12 < s.t_start_s || hit.t_start_s > s.window_end_s + 1e-12) continue;
       const robots::RobotModel& attacker = arena.model(s.robot);
-      robots::LimbId limb;
-      if (!robots::ParseLimbName(s.limb, &limb)) continue;
+      const robots::LimbId limb = s.limb_id;
       const bool limb_strikes = hit.striker.index == s.robot && InLimb(attacker, limb, hit.striker.link);
       const bool limb_struck = hit.struck.index == s.robot && InLimb(attacker, limb, hit.struck.link);
       if (!limb_strikes && !limb_struck) continue;
       const arena::BodyRef& theirs = limb_strikes ? hit.struck : hit.striker;
       const arena::HitSideMotion& mine = limb_strikes ? hit.striker_motion : hit.struck_motion;
       const robots::RobotModel& defender = arena.model(theirs.index);
-      planner::Target target = planner::Target::kHead;
-      planner::ParseTarget(s.target, &target);
+      const planner::Target target = s.target_id;
       s.contact = true;
       s.hit_index = static_cast<int>(hits_seen_);
       s.impulse_sign = limb_strikes ? 1.0 : -1.0;

@@ -46,7 +46,8 @@ TEST(StepStrike, LandsStandsAndBeatsTheStationaryPunch) {
   const Scenario scenario = LoadScenario(kStepStrike);
   ASSERT_EQ(scenario.actions.size(), 1u);
   const StepStrikeAction& ss = scenario.actions[0].step_strike;
-  ASSERT_EQ(ss.lead, "same");  // right hand, right foot: the left foot stays planted
+  ASSERT_TRUE(ss.lead_same);  // right hand, right foot: the left foot stays planted
+  ASSERT_EQ(ss.step.stepping, planner::Side::kRight);
 
   Simulation sim(scenario);
   const Eigen::Vector3d left0 = Sole(sim.arena(), 0, "l_sole");
@@ -78,14 +79,14 @@ TEST(StepStrike, LandsStandsAndBeatsTheStationaryPunch) {
   EXPECT_LT(std::acos(std::min(1.0, end.X_WB.linear()(2, 2))), kStandTilt_rad);
   EXPECT_LT((Sole(a, 0, "l_sole") - left0).head<2>().norm(), kStanceSlide_m);
   const Eigen::Vector3d stepped = Sole(a, 0, "r_sole") - right0;
-  EXPECT_NEAR(stepped.x(), ss.step_m, kStepPlacement_m);
+  EXPECT_NEAR(stepped.x(), ss.step.step_m, kStepPlacement_m);
   EXPECT_NEAR(stepped.y(), 0.0, kStepPlacement_m);
 
   // The stationary Bezier punch from the same start, at the same target.
   Scenario stationary = scenario;
   Action& punch = stationary.actions[0];
   punch.kind = Action::Kind::kPunch;
-  punch.punch = {ss.limb, ss.target, ss.planner, ss.timing};
+  punch.punch.request = ss.punch;
   Simulation still(stationary);
   ASSERT_TRUE(still.RunToEnd().ok);
   ASSERT_EQ(still.strikes().size(), 1u);

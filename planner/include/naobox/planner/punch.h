@@ -38,7 +38,9 @@ struct PunchRequest {
   robots::LimbId limb = robots::LimbId::kRArm;
   Target target = Target::kHead;
   PathPlanner planner = PathPlanner::kStraight;
-  Timing timing = Timing::kNone;
+  // Bezier, as the scenario format's default: raw timing is the report's
+  // literal execution, one tiny step per tick (a push, not a blow).
+  Timing timing = Timing::kBezier;
 
   // Path (the report's values).
   double step_m = 0.0005;    // Cartesian step per iteration (the report's jacobianStepSize)

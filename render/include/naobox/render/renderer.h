@@ -9,9 +9,17 @@
 
 namespace naobox::render {
 
+// The image sizes the renderer makes (pixels, each side): the scenario
+// format and the command line accept these and no others.
+inline constexpr int kMinImageSide = 16;
+inline constexpr int kMaxImageSide = 4096;
+// Frames per simulated second a frame sequence may have.
+inline constexpr int kMinFps = 1;
+inline constexpr int kMaxFps = 240;
+
 struct RenderOptions {
-  int width = 640;   // pixels, >= 16
-  int height = 480;  // pixels, >= 16
+  int width = 640;   // pixels, in [kMinImageSide, kMaxImageSide]
+  int height = 480;
   // Multisample anti-aliasing samples: 0 or 1 = off, 2 or 4 = on (llvmpipe's
   // maximum is 4; more throws). Off by default: on llvmpipe 4x (or 2x, which
   // costs the same) more than doubles the frame, 640x480 ~3.7 -> ~8.5 ms, and

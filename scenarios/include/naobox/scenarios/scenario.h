@@ -12,6 +12,8 @@
 
 #include "naobox/arena/arena.h"
 #include "naobox/input/diagnostic.h"
+#include "naobox/planner/punch.h"
+#include "naobox/planner/whole_body.h"
 #include "naobox/robots/robot_model.h"
 
 namespace naobox::scenarios {
@@ -38,29 +40,24 @@ struct PoseAction {
   std::map<std::string, double> joints_deg;  // degrees
 };
 
+// The strike actions hold the planners' own definitions, filled by the
+// reader (names parsed once, the planners' defaults kept); what depends on
+// the arena (the servo's tick and limits, the poses) is filled in when the
+// action starts.
 struct PunchAction {
-  std::string limb = "RArm";
-  std::string target = "head";
-  std::string planner = "straight";
-  std::string timing = "bezier";
-  bool retract = true;  // back to the start pose as soon as the blow has landed
+  planner::PunchRequest request;  // limb, target, planner, timing, retract
 };
 
 struct StepStrikeAction {
-  std::string limb = "RArm";
-  std::string target = "head";
-  double step_m = 0.04;
-  std::string lead = "opposite";  // lead hand relative to the stepping foot: same | opposite
-  std::string planner = "straight";
-  std::string timing = "bezier";
-  bool retract = true;  // the arm back to its start pose as soon as the blow has landed
+  planner::StepDef step;          // the stepping foot follows from the limb and the lead
+  planner::PunchRequest punch;    // limb, target, planner, timing, retract
+  bool lead_same = false;         // lead hand on the stepping foot's side (false: opposite, a cross)
 };
 
 struct KickAction {
-  std::string limb = "RLeg";
-  std::string target = "torso";
-  std::string timing = "bezier";
-  bool retract = true;  // the leg back from the target as soon as the blow has landed
+  planner::KickDef kick;          // kicking side, timing (fast_end)
+  planner::Target target = planner::Target::kTorso;
+  bool retract = true;            // the leg back from the target as soon as the blow has landed
 };
 
 struct Action {

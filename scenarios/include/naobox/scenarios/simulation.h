@@ -19,7 +19,9 @@ struct StrikeRecord {
   const Action* action = nullptr;
   std::string kind;  // "punch", "step_strike", "kick"
   int robot = 0;
-  std::string limb, target, planner, timing;
+  std::string limb, target, planner, timing;  // the scenario format's names ("" when none applies)
+  robots::LimbId limb_id = robots::LimbId::kRArm;
+  planner::Target target_id = planner::Target::kHead;
   bool planned = false;          // the planner produced a motion
   std::string plan_status;       // "reached target", "iteration cap", ...
   int waypoints = 0;             // raw planner waypoints
