@@ -14,6 +14,7 @@
 
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/scenario.h"
+#include "naobox/scenarios/simulation.h"
 #include "quiet_run.h"
 
 namespace naobox::scenarios {
@@ -67,6 +68,15 @@ TEST_F(ScenarioRunTest, EveryBundledScenarioValidates) {
     // Each documents itself in one line at its top.
     EXPECT_EQ(Read(f).rfind("# ", 0), 0u) << f << " has no one-line description at its top";
   }
+}
+
+TEST_F(ScenarioRunTest, OneUrdfIsParsedOnceAndSharedByBothRobotsAndTheArena) {
+  const Scenario scenario = LoadScenario(fs::path(NAOBOX_SOURCE_DIR) / "scenarios" / "default.yaml");
+  ASSERT_NE(scenario.robots[0].model, nullptr);
+  EXPECT_EQ(scenario.robots[0].model, scenario.robots[1].model);
+  const Simulation simulation(scenario);
+  EXPECT_EQ(&simulation.arena().model(0), scenario.robots[0].model.get());
+  EXPECT_EQ(&simulation.arena().model(1), scenario.robots[0].model.get());
 }
 
 TEST_F(ScenarioRunTest, EveryBundledScenarioRunsHeadlessWithItsFrames) {
