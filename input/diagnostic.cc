@@ -1,5 +1,6 @@
 #include "naobox/input/diagnostic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -42,6 +43,60 @@ std::string InputError::Format(const Location& where, const std::string& field, 
   os << reason;
   // One line whatever the input holds: control bytes are escaped.
   return Printable(os.str(), std::string::npos);
+}
+
+namespace {
+
+// Levenshtein distance.
+size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string DidYouMean(std::string_view got, const std::vector<std::string>& allowed) {
+  // A name the user started typing ("potential" for "potential_field").
+  if (got.size() >= 3) {
+    for (const auto& name : allowed) {
+      if (name.size() > got.size() && name.compare(0, got.size(), got) == 0) {
+        return " (did you mean '" + name + "'?)";
+      }
+    }
+  }
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, got.size() / 3) + 1;
+  for (const auto& name : allowed) {
+    const size_t d = EditDistance(got, name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = name;
+    }
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
+std::string FormatNumber(double value) {
+  std::ostringstream os;
+  os.precision(6);
+  os << value;
+  return os.str();
 }
 
 std::string OutOfRange(double value, const Range& range) {

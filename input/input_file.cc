@@ -44,7 +44,7 @@ std::string Errno(const char* doing) {
 
 std::string ReadInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes,
                           std::string_view what) {
-  const Where prefix{{Printable(path.string(), std::string::npos)}, std::string(what)};
+  const Where prefix{Location{Printable(path.string(), std::string::npos), 0, 0}, std::string(what)};
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
   const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
   if (fd.get() < 0) {

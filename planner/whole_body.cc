@@ -242,9 +242,10 @@ std::string WholeBodyIkResult::Describe() const {
 std::string StepStatusName(StepStatus status) {
   switch (status) {
     case StepStatus::kOk: return "ok";
-    case StepStatus::kIkFailed: return "leg IK failed";
-    case StepStatus::kOutsideSupport: return "centre of mass outside the support polygon";
-    case StepStatus::kTooFast: return "a joint would pass the servo limit";
+    // Report values, in the form of PlanStatusName's; the plan's message says more.
+    case StepStatus::kIkFailed: return "leg_ik_failed";
+    case StepStatus::kOutsideSupport: return "com_outside_support";
+    case StepStatus::kTooFast: return "over_servo_limit";
   }
   return "?";
 }

@@ -17,7 +17,7 @@ constexpr size_t kMaxMessageBytes = 300;
 
 constexpr const char* kDescription =
     "naobox: two Nao H25 robots boxing in a Bullet physics world.\n"
-    "Exit status: 0 success, 1 run failure (e.g. a physics blow-up), 2 bad input.";
+    "Exit status: 0 success, 1 run failure (e.g. a physics blow-up), 2 bad input, 3 internal error.";
 
 }  // namespace
 
@@ -81,10 +81,10 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
       "validate",
       "Check a scenario (syntax, fields, ranges, names, action order, start poses) "
       "without running it.");
-  validate->add_option("SCENARIO", validate_options.scenario_path, "scenario YAML file")
-      ->required();
+  validate->add_option("SCENARIO", validate_options.scenario_paths, "scenario YAML files")->required();
   validate->add_flag("-q,--quiet", validate_options.quiet, "print nothing but errors");
-  validate->footer("Example:\n  naobox validate my_fight.yaml && naobox run my_fight.yaml");
+  validate->footer(
+      "Examples:\n  naobox validate my_fight.yaml && naobox run my_fight.yaml\n  naobox validate scenarios/*.yaml");
 
   TableCommandOptions table_options;
   CLI::App* table = app.add_subcommand(
@@ -98,6 +98,25 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   table->add_flag("-q,--quiet", table_options.quiet, "no progress lines on stderr");
   table->footer("Example:\n  naobox table\n  naobox table --json > table1.json");
 
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "Show the help of a command (naobox help run).");
+  help->add_option("COMMAND", help_topic, "model, run, validate or table");
+
+  // An unknown command: name the close one, rather than CLI11's "A subcommand is required".
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    commands.push_back(sub->get_name());
+  }
+  auto unknown_command = [&](const std::string& name) {
+    err << "naobox: error: unknown command '" << input::Printable(name, kMaxMessageBytes) << "'"
+        << input::DidYouMean(name, commands) << " (commands: " << input::JoinNames(commands) << ")\n";
+    return kExitBadInput;
+  };
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(commands.begin(), commands.end(), std::string(argv[1])) == commands.end()) {
+    return unknown_command(argv[1]);
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -109,6 +128,18 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
     err << "naobox: error: command line: " << input::Printable(what, kMaxMessageBytes)
         << " (naobox --help lists the commands and their options)\n";
     return kExitBadInput;
+  }
+  if (help->parsed()) {
+    if (help_topic.empty()) {
+      out << app.help();
+      return kExitOk;
+    }
+    if (help_topic == "help" ||
+        std::find(commands.begin(), commands.end(), help_topic) == commands.end()) {
+      return unknown_command(help_topic);
+    }
+    out << app.get_subcommand(help_topic)->help("naobox");
+    return kExitOk;
   }
   if (fps_option->count() > 0) run_options.fps = fps;
   run_options.stop_signal = context.stop_signal;

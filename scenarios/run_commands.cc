@@ -85,19 +85,26 @@ int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
 }
 
 int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out, std::ostream& err) {
-  Scenario scenario;
-  if (!Load(options.scenario_path, &scenario, err)) return kExitBadInput;
-  try {
-    Simulation simulation(scenario);  // builds the world: catches overlapping starts
-  } catch (const input::InputError& e) {
-    err << Locate(scenario, e).what() << "\n";
-    return kExitBadInput;
+  int status = kExitOk;
+  for (const std::string& path : options.scenario_paths) {
+    Scenario scenario;
+    if (!Load(path, &scenario, err)) {
+      status = kExitBadInput;
+      continue;
+    }
+    try {
+      Simulation simulation(scenario);  // builds the world: catches overlapping starts
+    } catch (const input::InputError& e) {
+      err << Locate(scenario, e).what() << "\n";
+      status = kExitBadInput;
+      continue;
+    }
+    if (!options.quiet) {
+      out << path << ": ok: '" << scenario.name << "', " << input::FormatNumber(scenario.duration_s) << " s, "
+          << scenario.actions.size() << (scenario.actions.size() == 1 ? " action\n" : " actions\n");
+    }
   }
-  if (!options.quiet) {
-    out << options.scenario_path << ": ok: '" << scenario.name << "', " << scenario.duration_s << " s, "
-        << scenario.actions.size() << " actions\n";
-  }
-  return kExitOk;
+  return status;
 }
 
 }  // namespace naobox::scenarios

@@ -13,6 +13,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "naobox/input/diagnostic.h"
 #include "naobox/input/utf8.h"
 #include "naobox/render/camera.h"
 #include "naobox/render/png_writer.h"
@@ -126,10 +127,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   }
   if (options.camera) {
     if (!render::ParseCameraPreset(*options.camera)) {
-      std::string names;
-      for (const auto& n : CameraNames()) names += (names.empty() ? "" : ", ") + n;
-      return bad_input("naobox run: error: --camera: unknown camera '" +
-                       input::Printable(*options.camera) + "' (expected one of " + names + ")");
+      return bad_input("naobox run: error: --camera: unknown camera '" + input::Printable(*options.camera) + "'" +
+                       input::DidYouMean(*options.camera, CameraNames()) + " (expected one of " +
+                       input::JoinNames(CameraNames()) + ")");
     }
     out.camera = *options.camera;
   }
@@ -197,7 +197,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       if (options.stop_signal != nullptr && *options.stop_signal != 0) {
         const int signal = *options.stop_signal;
         failure = "interrupted by signal " + std::to_string(signal) + " (" + strsignal(signal) +
-                  ") at t = " + std::to_string(sim->arena().time_s()) + " s";
+                  ") at t = " + input::FormatNumber(sim->arena().time_s()) + " s";
         break;
       }
       const auto t0 = Clock::now();
@@ -309,7 +309,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
         std::snprintf(blow, sizeof blow, " %s %s -> %s/%s, impact %.3f N s;", kRobotNames[s.robot], s.kind.c_str(),
                       kRobotNames[1 - s.robot], s.struck_link.c_str(), s.impact_impulse_W.norm());
       } else {
-        std::snprintf(blow, sizeof blow, " %s %s: no contact;", kRobotNames[s.robot], s.kind.c_str());
+        std::snprintf(blow, sizeof blow, " %s %s: %s;", kRobotNames[s.robot], s.kind.c_str(),
+                      s.planned ? "missed" : ("not planned (" + s.plan_status + ")").c_str());
       }
       log << blow;
     }

@@ -43,50 +43,6 @@ bool IsFolderSafeName(std::string_view name) {
                      [&](char c) { return alnum(c) || c == '_' || c == '-' || c == '.'; });
 }
 
-// Levenshtein distance, for "did you mean" suggestions.
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string out;
-  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
-}
-
-// " (did you mean 'x'?)" when a name is close to one of `allowed`.
-std::string Suggestion(std::string_view got, const std::vector<std::string>& allowed) {
-  // A name the user started typing ("potential" for "potential_field").
-  if (got.size() >= 3) {
-    for (const auto& name : allowed) {
-      if (name.size() > got.size() && name.compare(0, got.size(), got) == 0) {
-        return " (did you mean '" + name + "'?)";
-      }
-    }
-  }
-  std::string best;
-  size_t best_distance = std::max<size_t>(2, got.size() / 3) + 1;
-  for (const auto& name : allowed) {
-    const size_t d = EditDistance(got, name);
-    if (d < best_distance) {
-      best_distance = d;
-      best = name;
-    }
-  }
-  return best.empty() ? "" : " (did you mean '" + best + "'?)";
-}
-
 // Reads YAML nodes into typed fields, with every error located and named.
 class Reader {
  public:
@@ -116,7 +72,7 @@ class Reader {
   // A mapping whose keys are all in `allowed` (each at most once).
   void RequireMap(const YAML::Node& node, const std::string& field,
                   const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) Fail(node, field, "expected a mapping with keys " + Join(allowed));
+    if (!node.IsMap()) Fail(node, field, "expected a mapping with keys " + input::JoinNames(allowed));
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!it->first.IsScalar()) Fail(it->first, field, "keys must be plain names");
@@ -124,7 +80,7 @@ class Reader {
       const std::string path = field.empty() ? key : field + "." + key;
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         Fail(it->first, path,
-             "unknown key" + Suggestion(key, allowed) + " (expected one of " + Join(allowed) + ")");
+             "unknown key" + input::DidYouMean(key, allowed) + " (expected one of " + input::JoinNames(allowed) + ")");
       }
       if (!seen.insert(key).second) Fail(it->first, path, "given twice");
       Record(path, it->second);
@@ -220,7 +176,7 @@ class Reader {
     if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
       Fail(node, field,
            "unknown " + std::string(what) + " '" + input::Printable(v) + "'" +
-               Suggestion(v, allowed) + " (expected one of " + Join(allowed) + ")");
+               input::DidYouMean(v, allowed) + " (expected one of " + input::JoinNames(allowed) + ")");
     }
     return v;
   }
@@ -270,8 +226,8 @@ void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& f
     const int dof = model.FindDof(joint);
     if (dof < 0) {
       r.Fail(it->first, path,
-             "unknown joint '" + input::Printable(joint) + "'" + Suggestion(joint, names) +
-                 " (joints of " + model.name() + ": " + Join(names) + ")");
+             "unknown joint '" + input::Printable(joint) + "'" + input::DidYouMean(joint, names) +
+                 " (joints of " + model.name() + ": " + input::JoinNames(names) + ")");
     }
     if (out->count(joint)) r.Fail(it->first, path, "given twice");
     const robots::Joint& j = model.dof_joint(dof);
@@ -360,7 +316,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   }
   if (std::llround(s.duration_s / s.physics.step_s) < 1) {
     r.Fail(root["duration_s"] ? root["duration_s"] : root, "duration_s",
-           "is shorter than one physics step (" + std::to_string(s.physics.step_s) +
+           "is shorter than one physics step (" + input::FormatNumber(s.physics.step_s) +
                " s): the run would simulate nothing");
   }
 
@@ -435,11 +391,11 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       a.at_s = r.Number(an["at_s"], field + ".at_s", 0.0, s.duration_s, "s");
       if (a.at_s >= s.duration_s) {
         r.Fail(an["at_s"], field + ".at_s", "at " + an["at_s"].Scalar() + " s is past the end (duration_s = " +
-                                                std::to_string(s.duration_s) + ")");
+                                                input::FormatNumber(s.duration_s) + ")");
       }
       if (a.at_s < previous_at) {
         r.Fail(an["at_s"], field + ".at_s", "actions must be in time order (" + an["at_s"].Scalar() +
-                                                " s comes after " + std::to_string(previous_at) + " s)");
+                                                " s comes after " + input::FormatNumber(previous_at) + " s)");
       }
       previous_at = a.at_s;
       if (!an["robot"]) r.Fail(an, field + ".robot", "required: red or blue");

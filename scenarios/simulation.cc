@@ -116,6 +116,13 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
 
 Simulation::~Simulation() = default;
 
+std::string StrikeResult(const StrikeRecord& strike) {
+  if (!strike.planned) return "not_planned";
+  if (!strike.contact) return "missed";
+  if (strike.hit) return "hit";
+  return strike.blocked ? "blocked" : "elsewhere";
+}
+
 struct SimulationState::Impl {
   const void* owner = nullptr;  // the Simulation::Impl it was taken from
   size_t next_action = 0;
@@ -258,6 +265,7 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
     sj["timing"] = s.timing;
     sj["planned"] = s.planned;
     sj["plan_status"] = s.plan_status;
+    sj["result"] = StrikeResult(s);
     sj["waypoints"] = s.waypoints;
     sj["feature_waypoints"] = s.feature_waypoints;
     sj["trajectory_ticks"] = s.trajectory_ticks;

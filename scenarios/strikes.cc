@@ -181,7 +181,7 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
   Eigen::Vector3d forward = me.X_WB.linear().col(0);
   forward.z() = 0;
   if (forward.norm() < 0.5) {  // the kicker is down (torso past 60 deg from upright)
-    record->plan_status = "not upright";
+    record->plan_status = "not_upright";
     record->note = "the robot is not upright: no kick";
     return;
   }

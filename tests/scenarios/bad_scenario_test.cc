@@ -190,10 +190,10 @@ std::vector<BadScenario> Cases() {
        "robots.red.joints_deg.Head\\xffYaw: unknown joint 'Head\\xffYaw'"},
       // Durations and steps.
       {"duration of 1e-9 s", "name: x\nduration_s: 1e-9\n", 2,
-       "duration_s: is shorter than one physics step (0.001000 s)"},
+       "duration_s: is shorter than one physics step (0.001 s)"},
       {"duration under a coarse step",
        "name: x\nduration_s: 0.004\nphysics: {step_s: 0.01}\nservo: {tick_s: 0.02}\n", 2,
-       "duration_s: is shorter than one physics step (0.010000 s)"},
+       "duration_s: is shorter than one physics step (0.01 s)"},
       {"duration past 600 s", "name: x\nduration_s: 601\n", 2, "duration_s: must be in (0, 600] s"},
       {"duration as text", "name: x\nduration_s: \"3 s\"\n", 2,
        "duration_s: expected a number, got '3 s'"},
@@ -341,7 +341,7 @@ TEST_P(BadScenarioTest, ExitsTwoWithALocatedMessageAndWritesNothing) {
 
   // validate reports the same.
   std::ostringstream v_out, v_err;
-  EXPECT_EQ(RunValidateCommand({file.string(), false}, v_out, v_err), kExitBadInput) << c.label;
+  EXPECT_EQ(RunValidateCommand({{file.string()}, false}, v_out, v_err), kExitBadInput) << c.label;
   EXPECT_EQ(v_err.str(), message) << c.label;
 }
 
@@ -385,6 +385,24 @@ TEST_F(BadInputTest, OverlappingStartPosesAreBadInput) {
             std::string::npos)
       << e.str();
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(BadInputTest, ValidateChecksEveryFileAndExitsWithTheWorst) {
+  std::ofstream(dir_ / "good.yaml") << "name: good\n";
+  std::ofstream(dir_ / "bad.yaml") << "name: bad\nduraton_s: 1\n";
+  const std::string good = (dir_ / "good.yaml").string(), bad = (dir_ / "bad.yaml").string();
+  std::ostringstream o, e;
+  EXPECT_EQ(RunValidateCommand({{bad, good}, false}, o, e), kExitBadInput);
+  EXPECT_EQ(o.str(), good + ": ok: 'good', 3 s, 0 actions\n");
+  EXPECT_EQ(e.str().rfind(bad + ":2:1: error: duraton_s: unknown key (did you mean 'duration_s'?)", 0), 0u) << e.str();
+}
+
+TEST(CommandLineHelp, HelpNamesTheCommandsOptions) {
+  const char* argv[] = {"naobox", "help", "run"};
+  std::ostringstream o, e;
+  EXPECT_EQ(RunCommandLine(3, argv, o, e), kExitOk) << e.str();
+  EXPECT_NE(o.str().find("Usage: naobox run [OPTIONS] SCENARIO"), std::string::npos) << o.str();
+  EXPECT_NE(o.str().find("--camera"), std::string::npos);
 }
 
 TEST_F(BadInputTest, AnArenaErrorIsPlacedAtTheFirstFieldTheFileSets) {
@@ -532,7 +550,9 @@ std::vector<BadCommandLine> BadCommandLines() {
        {"run", "SCENARIO", "--bogus"},
        "naobox: error: command line: The following argument was not expected: --bogus"},
       {"no scenario", {"run"}, "naobox: error: command line: SCENARIO is required"},
-      {"unknown command", {"fight", "SCENARIO"}, "naobox: error: command line: "},
+      {"unknown command", {"fight", "SCENARIO"}, "naobox: error: unknown command 'fight' (commands: model, run"},
+      {"misspelt command", {"runn", "SCENARIO"}, "naobox: error: unknown command 'runn' (did you mean 'run'?)"},
+      {"help for an unknown command", {"help", "rnu"}, "naobox: error: unknown command 'rnu' (did you mean 'run'?)"},
       {"no command", {}, "naobox: error: command line: A subcommand is required"},
       {"scenario is a folder",
        {"run", "/tmp"},
@@ -602,7 +622,7 @@ TEST_F(BadInputTest, ScenarioFilesThatAreNotFiles) {
            {big, "is larger than the limit of 1048576 bytes"},
            {dir_, "is a folder, not a file"}}) {
     std::ostringstream o, e;
-    EXPECT_EQ(RunValidateCommand({path.string(), false}, o, e), kExitBadInput) << path;
+    EXPECT_EQ(RunValidateCommand({{path.string()}, false}, o, e), kExitBadInput) << path;
     EXPECT_EQ(e.str(), path.string() + ": error: scenario file: " + reason + "\n");
   }
 }
@@ -619,7 +639,7 @@ TEST(FuzzRegressions, EveryFindingGivesOneLocatedMessage) {
     std::ostringstream out, err;
     int status = kExitOk;
     if (target == "scenario") {
-      status = RunValidateCommand({path, true}, out, err);
+      status = RunValidateCommand({{path}, true}, out, err);
     } else if (target == "urdf") {
       status = RunModelCommand({path, true}, out, err);
     } else {

@@ -64,7 +64,7 @@ TEST_F(ScenarioRunTest, EveryBundledScenarioValidates) {
   ASSERT_FALSE(files.empty());
   for (const auto& f : files) {
     std::ostringstream o, e;
-    EXPECT_EQ(RunValidateCommand({f.string(), true}, o, e), kExitOk) << f << "\n" << e.str();
+    EXPECT_EQ(RunValidateCommand({{f.string()}, true}, o, e), kExitOk) << f << "\n" << e.str();
     // Each documents itself in one line at its top.
     EXPECT_EQ(Read(f).rfind("# ", 0), 0u) << f << " has no one-line description at its top";
   }
@@ -125,7 +125,7 @@ std::uint64_t Fnv1a(const std::string& bytes) {
 // any change to the physics, the planners or the measurements changes it.
 // Another compiler, libm or Bullet build may too. When the change is meant,
 // put the printed value here and say why in the commit.
-constexpr std::uint64_t kDefaultFightReportHash = 0xf4ade8a0bd699615ull;
+constexpr std::uint64_t kDefaultFightReportHash = 0xdcb625ddd99ec514ull;
 
 TEST_F(ScenarioRunTest, DefaultFightReportHashIsPinned) {
   ASSERT_EQ(Run(fs::path(NAOBOX_SOURCE_DIR) / "scenarios/default.yaml", dir_ / "default", false), kExitOk);

@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace naobox::input {
@@ -51,6 +52,15 @@ struct Range {
   bool lo_open = false;  // (lo, hi] instead of [lo, hi]
   const char* unit = "";
 };
+// " (did you mean 'x'?)" when `got` is close to one of `allowed` (a
+// prefix of it, or a few edits away), else "".
+std::string DidYouMean(std::string_view got, const std::vector<std::string>& allowed);
+// "a, b, c".
+std::string JoinNames(const std::vector<std::string>& names);
+
+// A number for a message: shortest form, no trailing zeros ("0.2", "1e-05").
+std::string FormatNumber(double value);
+
 // Why `value` is not in `range` ("must be in [0.0001, 0.01] s, got 0.5"), or "".
 std::string OutOfRange(double value, const Range& range);
 

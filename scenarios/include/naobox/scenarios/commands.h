@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace naobox::scenarios {
 
@@ -49,7 +50,7 @@ bool ToRunOptions(const RunCommandOptions& options, RunOptions* run, std::string
 int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err);
 
 struct ValidateCommandOptions {
-  std::string scenario_path;
+  std::vector<std::string> scenario_paths;  // each checked; the status is the worst
   bool quiet = false;
 };
 int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out, std::ostream& err);

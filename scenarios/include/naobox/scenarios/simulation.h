@@ -65,6 +65,11 @@ struct StrikeRecord {
   std::string note;
 };
 
+// What a strike came to, apart from whether it could be planned:
+// "hit" (first contact on the target), "blocked" (on an arm), "elsewhere"
+// (another link), "missed" (planned, no contact), "not_planned".
+std::string StrikeResult(const StrikeRecord& strike);
+
 // Everything of a running scenario that changes, as a value: the arena's
 // state (arena::ArenaState), the strikes measured and in flight, and the
 // next action due. Restored into the Simulation it was taken from.
