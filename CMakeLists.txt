@@ -26,6 +26,11 @@ if(NAOBOX_WERROR)
   list(APPEND NAOBOX_WARNINGS -Werror)
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+# The bundled models and scenarios, installed with the same layout as in the source tree.
+set(NAOBOX_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/naobox)
+
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet; the .pc file adds -DBT_USE_DOUBLE_PRECISION itself.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -50,9 +55,14 @@ function(naobox_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(naobox_${name} STATIC ${ARG_SOURCES})
   add_library(naobox::${name} ALIAS naobox_${name})
-  target_include_directories(naobox_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(naobox_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(naobox_${name} PRIVATE ${NAOBOX_WARNINGS})
   target_link_libraries(naobox_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Installed as naobox::<name>, the name it has in the build too.
+  set_target_properties(naobox_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS naobox_${name} EXPORT naoboxTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
 # Where the bundled models and scenarios live, so that the tool finds them
@@ -65,6 +75,19 @@ foreach(module input robots planner arena render scenarios)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The CMake package: find_package(naobox) gives the targets above as
+# naobox::<module>, and the naobox executable as naobox::naobox (docs/library.md).
+set(NAOBOX_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/naobox)
+install(EXPORT naoboxTargets NAMESPACE naobox:: DESTINATION ${NAOBOX_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/naoboxConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/naoboxConfig.cmake
+                              INSTALL_DESTINATION ${NAOBOX_INSTALL_CMAKEDIR}
+                              PATH_VARS NAOBOX_INSTALL_DATADIR)
+# 0.x: a new minor version may change the API.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/naoboxConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/naoboxConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/naoboxConfigVersion.cmake
+        DESTINATION ${NAOBOX_INSTALL_CMAKEDIR})
 
 if(NAOBOX_BUILD_TESTS)
   enable_testing()

@@ -12,3 +12,9 @@ target_compile_options(naobox PRIVATE ${NAOBOX_WARNINGS})
 target_link_libraries(naobox PRIVATE naobox::scenarios)
 # build/naobox: the command users type.
 set_target_properties(naobox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS naobox EXPORT naoboxTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The bundled scenarios, with their layout: scenarios/*.yaml, scenarios/table1/*.yaml.
+file(GLOB _bundled_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+install(FILES ${_bundled_scenarios} DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios)
+install(DIRECTORY table1 DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios FILES_MATCHING PATTERN "*.yaml")
