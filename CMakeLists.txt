@@ -65,8 +65,8 @@ function(naobox_module name)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
-# Where the bundled models and scenarios live, so that the tool finds them
-# from any working directory.
+# The source folder: the tests' data, and the bundled data of a program run
+# from the build tree (an installed one finds its own, scenarios/data_dir.cc).
 set(NAOBOX_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Dependencies point one way: input <- robots <- {planner, arena}; everything <- scenarios.

@@ -1,11 +1,19 @@
 naobox_module(scenarios
   SOURCES model_command.cc scenario.cc names.cc simulation.cc strikes.cc runner.cc scene_builder.cc timeseries.cc
-          run_commands.cc table_command.cc output_folder.cc command_line.cc
+          run_commands.cc table_command.cc output_folder.cc command_line.cc data_dir.cc
   PUBLIC_DEPS naobox::robots naobox::arena
   PRIVATE_DEPS naobox::input naobox::planner naobox::render yaml-cpp nlohmann_json::nlohmann_json
                CLI11::CLI11)
-# Relative URDF paths in scenarios fall back to the project's bundled models.
-target_compile_definitions(naobox_scenarios PRIVATE NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")
+# Where ProjectDir() looks for the bundled data (scenario.h has the order):
+# beside the program in the installed layout, under the prefix built for,
+# and the source folder for a program inside this build tree.
+file(RELATIVE_PATH _bin_to_data ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/naobox)
+set(_data_dir_definitions
+  NAOBOX_BIN_TO_DATA_DIR="${_bin_to_data}"
+  NAOBOX_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/naobox"
+  NAOBOX_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")
+set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS "${_data_dir_definitions}")
 
 add_executable(naobox main.cc)
 target_compile_options(naobox PRIVATE ${NAOBOX_WARNINGS})

@@ -16,10 +16,6 @@
 #include "naobox/scenarios/names.h"
 #include "naobox/scenarios/output_folder.h"
 
-#ifndef NAOBOX_SOURCE_DIR
-#error "NAOBOX_SOURCE_DIR must name the project's source folder"
-#endif
-
 namespace naobox::scenarios {
 namespace {
 
@@ -258,8 +254,6 @@ void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& f
 }
 
 }  // namespace
-
-std::filesystem::path ProjectDir() { return std::filesystem::path(NAOBOX_SOURCE_DIR); }
 
 Scenario LoadScenario(const std::filesystem::path& file) {
   std::string text;
