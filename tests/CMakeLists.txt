@@ -22,3 +22,12 @@ endforeach()
 if(NAOBOX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The installed package: cmake --install into a fresh prefix, a consumer built
+# against it with find_package(naobox), and the installed naobox run from
+# elsewhere. The build's compiler and flags go to the consumer (the asan preset).
+add_test(NAME package_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                 "$<CONFIG>" ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}"
+                 "${CMAKE_GENERATOR}")
+set_tests_properties(package_install PROPERTIES LABELS package TIMEOUT 300)
