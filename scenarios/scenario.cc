@@ -18,10 +18,6 @@
 #include "naobox/scenarios/names.h"
 #include "naobox/scenarios/output_folder.h"
 
-#ifndef NAOBOX_SOURCE_DIR
-#error "NAOBOX_SOURCE_DIR must name the project's source folder"
-#endif
-
 namespace naobox::scenarios {
 namespace {
 
@@ -253,8 +249,6 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
 }
 
 }  // namespace
-
-std::filesystem::path ProjectDir() { return std::filesystem::path(NAOBOX_SOURCE_DIR); }
 
 Scenario LoadScenario(const std::filesystem::path& file) {
   std::string text;
