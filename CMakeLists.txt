@@ -10,11 +10,15 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static module libraries are linked into the Python extension (a shared
+# object) too: build everything position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(NAOBOX_BUILD_TESTS "Build the unit tests" ON)
 option(NAOBOX_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(NAOBOX_WERROR "Treat warnings as errors" OFF)
 option(NAOBOX_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; see the fuzz preset)" OFF)
+option(NAOBOX_BUILD_PYTHON "Build the Python module naobox (pybind11; python/, docs/python.md)" ON)
 
 # Determinism: no fused multiply-add contraction, so that results do not
 # depend on what the compiler chose to fuse (Box2D does the same).
@@ -72,4 +76,7 @@ if(NAOBOX_BUILD_TESTS)
 endif()
 if(NAOBOX_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+if(NAOBOX_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
