@@ -233,6 +233,12 @@ def _compute(texts, file, client, scheduler, n_workers):
     if scheduler is not None:
         with Client(scheduler) as c:
             return _gather(c, texts, file)
+    import multiprocessing
+    if getattr(multiprocessing.current_process(), "_inheriting", False):
+        # A worker process (started by spawn) importing a script that sweeps
+        # at its top level: it would start a cluster of its own, and so on.
+        raise RuntimeError("naobox.sweep: called while a worker process imports the main script; "
+                           "put the script's sweep under `if __name__ == \"__main__\":` (docs/python.md)")
     with LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
                       dashboard_address=None) as cluster, Client(cluster) as c:
         return _gather(c, texts, file)
