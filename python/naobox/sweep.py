@@ -110,7 +110,8 @@ def grid_points(grid):
 def _base(scenario):
     """(YAML text, file name anchoring relative paths) of the base scenario."""
     if isinstance(scenario, naobox.Scenario):
-        scenario = scenario.file
+        raise TypeError("sweep: give the scenario's path or YAML text, not a naobox.Scenario "
+                        "(each point is made from the YAML; set duration_s and the rest in the grid)")
     if isinstance(scenario, os.PathLike) or (
             isinstance(scenario, str) and "\n" not in scenario and
             (os.path.isfile(scenario) or scenario.endswith((".yaml", ".yml")))):

@@ -120,6 +120,13 @@ def test_bad_yaml_is_a_located_input_error():
         naobox.parse("name: x\nduration_s: [1\n", file="syntax.yaml")
     assert e.value.file == "syntax.yaml" and e.value.line >= 2
 
+    # Out of reach from the start: found when the fight is set up.
+    with pytest.raises(naobox.InputError) as e:
+        naobox.run("name: far\nduration_s: 0.5\nrobots: {distance_m: 1.0}\nactions:\n"
+                   "  - {at_s: 0.1, robot: red, punch: {limb: RArm, target: head}}\n")
+    assert (e.value.file, e.value.line, e.value.field) == ("<string>", 5, "actions[0].punch")
+    assert "reach" in e.value.reason and str(e.value).startswith("<string>:5:5: error: actions[0].punch: ")
+
     with pytest.raises(naobox.InputError):
         naobox.load("/nonexistent/fight.yaml")
     with pytest.raises(TypeError):

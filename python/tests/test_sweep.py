@@ -34,6 +34,8 @@ def test_paths_and_points():
 
 
 def test_bad_value_raises_before_running(root):
+    with pytest.raises(TypeError):
+        naobox.sweep(naobox.load(root / "scenarios" / "step_strike.yaml"), {STEP: [0.02]})
     with pytest.raises(naobox.InputError) as e:
         naobox.sweep(str(root / "scenarios" / "step_strike.yaml"), {STEP: [0.5]})
     assert e.value.field == STEP
