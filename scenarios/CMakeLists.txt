@@ -26,3 +26,4 @@ install(TARGETS naobox EXPORT naoboxTargets RUNTIME DESTINATION ${CMAKE_INSTALL_
 file(GLOB _bundled_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 install(FILES ${_bundled_scenarios} DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios)
 install(DIRECTORY table1 DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios FILES_MATCHING PATTERN "*.yaml")
+target_link_libraries(naobox_scenarios PRIVATE ${CMAKE_DL_LIBS})  # dladdr, in data_dir.cc

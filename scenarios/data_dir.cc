@@ -2,9 +2,12 @@
 // scenario.h documents. An installed program must not depend on the source
 // folder it was built from, so that folder serves only programs in the build
 // tree. scenarios/CMakeLists.txt defines the compiled-in places.
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <system_error>
+#include <vector>
 
 #include "naobox/scenarios/scenario.h"
 
@@ -24,11 +27,20 @@ bool HoldsData(const fs::path& dir) {
   return fs::is_regular_file(dir / "robots" / "nao" / "nao.urdf", ec);
 }
 
-// This program's file, symbolic links resolved; empty without /proc.
-fs::path ThisProgram() {
+// The files this code runs from, symbolic links resolved: the program, and
+// the shared object holding naobox when that is another (the Python module
+// in a program that is python3).
+std::vector<fs::path> ThisCode() {
+  std::vector<fs::path> files;
   std::error_code ec;
-  fs::path program = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path() : program;
+  if (fs::path program = fs::read_symlink("/proc/self/exe", ec); !ec) files.push_back(program);
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&ProjectDir), &info) != 0 && info.dli_fname != nullptr &&
+      *info.dli_fname != '\0') {
+    const fs::path object = fs::weakly_canonical(info.dli_fname, ec);
+    if (!ec && std::find(files.begin(), files.end(), object) == files.end()) files.push_back(object);
+  }
+  return files;
 }
 
 // `file` is inside `dir` (both absolute).
@@ -47,15 +59,15 @@ std::filesystem::path ProjectDir() {
     const fs::path dir = fs::absolute(env, ec);
     return ec ? fs::path(env) : dir.lexically_normal();
   }
-  const fs::path program = ThisProgram();
-  if (!program.empty()) {
-    const fs::path beside = (program.parent_path() / NAOBOX_BIN_TO_DATA_DIR).lexically_normal();
+  const std::vector<fs::path> code = ThisCode();
+  for (const fs::path& file : code) {
+    const fs::path beside = (file.parent_path() / NAOBOX_BIN_TO_DATA_DIR).lexically_normal();
     if (HoldsData(beside)) return beside;
   }
   // Before the install prefix: a program being developed must not read an
   // older installed copy.
-  if (!program.empty() && IsInside(program, NAOBOX_BUILD_DIR) && HoldsData(NAOBOX_SOURCE_DIR)) {
-    return fs::path(NAOBOX_SOURCE_DIR);
+  for (const fs::path& file : code) {
+    if (IsInside(file, NAOBOX_BUILD_DIR) && HoldsData(NAOBOX_SOURCE_DIR)) return fs::path(NAOBOX_SOURCE_DIR);
   }
   const fs::path installed(NAOBOX_INSTALL_DATA_DIR);
   if (HoldsData(installed)) return installed;

@@ -43,77 +43,24 @@ struct PyState {
 PyObject* g_input_error = nullptr;
 
 // Raises naobox.InputError with its attributes set.
-void SetInputError(const std::string& message, const std::string& file, int line, int column,
-                   const std::string& field, const std::string& reason) {
+void SetInputError(const input::InputError& e) {
+  const input::Location& where = e.location();
   py::object type = py::reinterpret_borrow<py::object>(g_input_error);
-  py::object error = type(message);
-  error.attr("file") = file.empty() ? py::object(py::none()) : py::object(py::str(file));
-  error.attr("line") = line;
-  error.attr("column") = column;
-  error.attr("field") = field.empty() ? py::object(py::none()) : py::object(py::str(field));
-  error.attr("reason") = reason;
+  py::object error = type(std::string(e.what()));
+  error.attr("file") = where.file.empty() ? py::object(py::none()) : py::object(py::str(where.file));
+  error.attr("line") = where.line;
+  error.attr("column") = where.column;
+  error.attr("field") = e.field().empty() ? py::object(py::none()) : py::object(py::str(e.field()));
+  error.attr("reason") = e.reason();
   PyErr_SetObject(g_input_error, error.ptr());
 }
 
-void SetInputError(const input::InputError& e) {
-  SetInputError(e.what(), e.location().file, e.location().line, e.location().column, e.field(), e.reason());
-}
-
-// A message "<file>:<line>:<column>: error: <field>: <reason>" taken apart
-// (for an error that carries only its message); the parts that are not there
-// stay empty.
-void SetInputErrorFromMessage(const std::string& message) {
-  std::string file, field, reason = message;
-  int line = 0, column = 0;
-  const std::string marker = "error: ";
-  const size_t at = message.find(marker);
-  if (at != std::string::npos) {
-    // Before the marker: "file:line:col: " (line and column may be absent).
-    std::string where = message.substr(0, at);
-    while (!where.empty() && (where.back() == ' ' || where.back() == ':')) where.pop_back();
-    auto take_number = [&where](int* out) {
-      const size_t colon = where.rfind(':');
-      const std::string tail = colon == std::string::npos ? where : where.substr(colon + 1);
-      if (tail.empty() || tail.find_first_not_of("0123456789") != std::string::npos) return false;
-      *out = std::stoi(tail);
-      where = colon == std::string::npos ? "" : where.substr(0, colon);
-      return true;
-    };
-    int a = 0, b = 0;
-    if (take_number(&b)) {
-      if (take_number(&a)) {
-        line = a;
-        column = b;
-      } else {
-        line = b;
-      }
-    }
-    file = where;
-    // After it: "field: reason", when the first part names a field.
-    const std::string rest = message.substr(at + marker.size());
-    const size_t sep = rest.find(": ");
-    if (sep != std::string::npos && rest.substr(0, sep).find(' ') == std::string::npos) {
-      field = rest.substr(0, sep);
-      reason = rest.substr(sep + 2);
-    } else {
-      reason = rest;
-    }
-  }
-  SetInputError(message, file, line, column, field, reason);
-}
-
-// The C++ exceptions as Python ones: bad input (input::InputError, and
-// scenarios::ScenarioError whichever way it derives) is naobox.InputError;
-// a caller's misuse is ValueError; anything else RuntimeError.
+// The C++ exceptions as Python ones: bad input (input::InputError, which
+// scenarios::ScenarioError, robots::ModelError and arena::ArenaError are) is
+// naobox.InputError; a caller's misuse is ValueError; anything else RuntimeError.
 void TranslateException(std::exception_ptr p) {
   try {
     if (p) std::rethrow_exception(p);
-  } catch (const scenarios::ScenarioError& e) {
-    if (const auto* located = dynamic_cast<const input::InputError*>(&e)) {
-      SetInputError(*located);
-    } else {
-      SetInputErrorFromMessage(e.what());
-    }
   } catch (const input::InputError& e) {
     SetInputError(e);
   }

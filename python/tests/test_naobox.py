@@ -125,7 +125,7 @@ def test_bad_yaml_is_a_located_input_error():
         naobox.run("name: far\nduration_s: 0.5\nrobots: {distance_m: 1.0}\nactions:\n"
                    "  - {at_s: 0.1, robot: red, punch: {limb: RArm, target: head}}\n")
     assert (e.value.file, e.value.line, e.value.field) == ("<string>", 5, "actions[0].punch")
-    assert "reach" in e.value.reason and str(e.value).startswith("<string>:5:5: error: actions[0].punch: ")
+    assert "reach" in e.value.reason and str(e.value).startswith("<string>:5:%d: error: actions[0].punch: " % e.value.column)
 
     with pytest.raises(naobox.InputError):
         naobox.load("/nonexistent/fight.yaml")

@@ -128,8 +128,11 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
 // Where the bundled models and scenarios are (robots/nao/nao.urdf,
 // scenarios/*.yaml, scenarios/table1/*.yaml): the first of
 //   1. $NAOBOX_DATA_DIR, when set and not empty (taken as it is);
-//   2. <this program's folder>/../share/naobox, the installed layout;
-//   3. for a program inside the build tree, the source folder;
+//   2. <this program's folder>/../share/naobox, the installed layout (the
+//      program, or the shared object naobox is linked into, such as the
+//      Python module);
+//   3. for a program (or that shared object) inside the build tree, the
+//      source folder;
 //   4. <the install prefix naobox was built for>/share/naobox;
 // 2-4 only when they hold robots/nao/nao.urdf. Found nowhere: 4's folder.
 std::filesystem::path ProjectDir();
