@@ -51,6 +51,12 @@ endforeach()
 add_custom_target(naobox_python_package ALL DEPENDS ${_py_outputs})
 add_dependencies(_naobox naobox_python_package)
 
+# Installed as <prefix>/lib/python3/dist-packages/naobox (Debian's layout:
+# on sys.path for the prefix /usr; else PYTHONPATH=<prefix>/lib/python3/dist-packages).
+set(NAOBOX_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/naobox)
+install(TARGETS _naobox LIBRARY DESTINATION ${NAOBOX_PYTHON_INSTALL_DIR})
+install(FILES ${_py_sources} DESTINATION ${NAOBOX_PYTHON_INSTALL_DIR})
+
 if(NAOBOX_BUILD_TESTS)
   add_test(NAME python_tests
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests

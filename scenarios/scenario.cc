@@ -248,6 +248,60 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
   if (node["retract"]) request->retract = r.Bool(node["retract"], field + ".retract");
 }
 
+// What an action does (pose, joints_deg, punch, step_strike, kick), into `a`.
+void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& field,
+                    const robots::RobotModel& model, Action* a) {
+  int kinds = 0;
+  for (const char* k : {"pose", "punch", "step_strike", "kick"}) kinds += an[k] ? 1 : 0;
+  if (an["joints_deg"] && !an["pose"] && kinds == 0) kinds = 1;
+  if (kinds != 1) {
+    r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick");
+  }
+  if (an["joints_deg"] && (an["punch"] || an["step_strike"] || an["kick"])) {
+    r.Fail(an["joints_deg"], field + ".joints_deg", "goes with a pose action only");
+  }
+  if (an["pose"] || an["joints_deg"]) {
+    a->kind = Action::Kind::kPose;
+    if (an["pose"]) a->pose.pose = r.Choice(an["pose"], field + ".pose", "pose", robots::PoseNames());
+    if (an["joints_deg"]) ReadJointsDeg(r, an["joints_deg"], field + ".joints_deg", model, &a->pose.joints_deg);
+  } else if (const YAML::Node p = an["punch"]) {
+    a->kind = Action::Kind::kPunch;
+    const std::string pf = field + ".punch";
+    r.RequireMap(p, pf, {"limb", "target", "planner", "timing", "retract"});
+    ReadPunchRequest(r, p, pf, &a->punch.request);
+  } else if (const YAML::Node ss_node = an["step_strike"]) {
+    a->kind = Action::Kind::kStepStrike;
+    const std::string pf = field + ".step_strike";
+    r.RequireMap(ss_node, pf, {"limb", "target", "step_m", "lead", "planner", "timing", "retract"});
+    StepStrikeAction& ss = a->step_strike;
+    ReadPunchRequest(r, ss_node, pf, &ss.punch);
+    if (ss_node["step_m"]) ss.step.step_m = r.Number(ss_node["step_m"], pf + ".step_m", 0.0, 0.1, "m");
+    if (ss_node["lead"]) ss.lead_same = r.Choice(ss_node["lead"], pf + ".lead", "lead", {"same", "opposite"}) == "same";
+    // lead 'opposite': the right hand punches as the left foot steps (a cross).
+    const bool right_hand = ss.punch.limb == robots::LimbId::kRArm;
+    ss.step.stepping = ss.lead_same == right_hand ? planner::Side::kRight : planner::Side::kLeft;
+  } else if (const YAML::Node kick_node = an["kick"]) {
+    a->kind = Action::Kind::kKick;
+    const std::string pf = field + ".kick";
+    r.RequireMap(kick_node, pf, {"limb", "target", "timing", "retract"});
+    KickAction& kick = a->kick;
+    if (kick_node["limb"]) {
+      kick.kick.kicking = r.Choice(kick_node["limb"], pf + ".limb", "limb", KickLimbNames()) == "LLeg"
+                              ? planner::Side::kLeft
+                              : planner::Side::kRight;
+    }
+    if (kick_node["target"]) {
+      planner::ParseTarget(r.Choice(kick_node["target"], pf + ".target", "target", TargetNames()), &kick.target);
+    }
+    if (kick_node["timing"]) {
+      planner::Timing timing = planner::Timing::kBezier;
+      planner::ParseTiming(r.Choice(kick_node["timing"], pf + ".timing", "timing", TimingNames()), &timing);
+      kick.kick.fast_end = timing != planner::Timing::kNone;
+    }
+    if (kick_node["retract"]) kick.retract = r.Bool(kick_node["retract"], pf + ".retract");
+  }
+}
+
 }  // namespace
 
 Scenario LoadScenario(const std::filesystem::path& file) {
@@ -405,55 +459,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       last_index[a.robot] = a.index;
       const robots::RobotModel& model = *s.robots[a.robot].model;
 
-      int kinds = 0;
-      for (const char* k : {"pose", "punch", "step_strike", "kick"}) kinds += an[k] ? 1 : 0;
-      if (an["joints_deg"] && !an["pose"] && kinds == 0) kinds = 1;
-      if (kinds != 1) {
-        r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick");
-      }
-      if (an["joints_deg"] && (an["punch"] || an["step_strike"] || an["kick"])) {
-        r.Fail(an["joints_deg"], field + ".joints_deg", "goes with a pose action only");
-      }
-      if (an["pose"] || an["joints_deg"]) {
-        a.kind = Action::Kind::kPose;
-        if (an["pose"]) a.pose.pose = r.Choice(an["pose"], field + ".pose", "pose", robots::PoseNames());
-        if (an["joints_deg"]) ReadJointsDeg(r, an["joints_deg"], field + ".joints_deg", model, &a.pose.joints_deg);
-      } else if (const YAML::Node p = an["punch"]) {
-        a.kind = Action::Kind::kPunch;
-        const std::string pf = field + ".punch";
-        r.RequireMap(p, pf, {"limb", "target", "planner", "timing", "retract"});
-        ReadPunchRequest(r, p, pf, &a.punch.request);
-      } else if (const YAML::Node ss_node = an["step_strike"]) {
-        a.kind = Action::Kind::kStepStrike;
-        const std::string pf = field + ".step_strike";
-        r.RequireMap(ss_node, pf, {"limb", "target", "step_m", "lead", "planner", "timing", "retract"});
-        StepStrikeAction& ss = a.step_strike;
-        ReadPunchRequest(r, ss_node, pf, &ss.punch);
-        if (ss_node["step_m"]) ss.step.step_m = r.Number(ss_node["step_m"], pf + ".step_m", 0.0, 0.1, "m");
-        if (ss_node["lead"]) ss.lead_same = r.Choice(ss_node["lead"], pf + ".lead", "lead", {"same", "opposite"}) == "same";
-        // lead 'opposite': the right hand punches as the left foot steps (a cross).
-        const bool right_hand = ss.punch.limb == robots::LimbId::kRArm;
-        ss.step.stepping = ss.lead_same == right_hand ? planner::Side::kRight : planner::Side::kLeft;
-      } else if (const YAML::Node kick_node = an["kick"]) {
-        a.kind = Action::Kind::kKick;
-        const std::string pf = field + ".kick";
-        r.RequireMap(kick_node, pf, {"limb", "target", "timing", "retract"});
-        KickAction& kick = a.kick;
-        if (kick_node["limb"]) {
-          kick.kick.kicking = r.Choice(kick_node["limb"], pf + ".limb", "limb", KickLimbNames()) == "LLeg"
-                                  ? planner::Side::kLeft
-                                  : planner::Side::kRight;
-        }
-        if (kick_node["target"]) {
-          planner::ParseTarget(r.Choice(kick_node["target"], pf + ".target", "target", TargetNames()), &kick.target);
-        }
-        if (kick_node["timing"]) {
-          planner::Timing timing = planner::Timing::kBezier;
-          planner::ParseTiming(r.Choice(kick_node["timing"], pf + ".timing", "timing", TimingNames()), &timing);
-          kick.kick.fast_end = timing != planner::Timing::kNone;
-        }
-        if (kick_node["retract"]) kick.retract = r.Bool(kick_node["retract"], pf + ".retract");
-      }
+      ReadActionBody(r, an, field, model, &a);
       s.actions.push_back(a);
     }
   }
@@ -488,6 +494,28 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     r.Fail(root["output"] ? root["output"] : root, "output", why);
   }
   return s;
+}
+
+Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std::string& yaml) {
+  if (robot != 0 && robot != 1) throw std::invalid_argument("command: robot must be 0 (red) or 1 (blue)");
+  std::map<std::string, input::Location> locations;
+  const Reader r("<command>", &locations);
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    r.Fail(e.mark, "", "YAML syntax: " + e.msg);
+  }
+  r.RequireMap(node, "command", {"pose", "joints_deg", "punch", "step_strike", "kick"});
+  const RobotSpec& spec = scenario.robots[robot];
+  const std::shared_ptr<const robots::RobotModel> model =
+      spec.model ? spec.model : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(spec.urdf));
+  Action a;
+  a.at_s = at_s;
+  a.robot = robot;
+  a.index = -1;
+  ReadActionBody(r, node, "command", *model, &a);
+  return a;
 }
 
 ScenarioError Locate(const Scenario& scenario, const input::InputError& error) {

@@ -1,6 +1,7 @@
 #include "naobox/scenarios/simulation.h"
 
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 #include <numbers>
 
@@ -42,6 +43,7 @@ struct Simulation::Impl {
   StrikeTracker strikes;
 
   void Dispatch(const Action& action);
+  std::deque<Action> commanded;  // actions given while running (Command)
 };
 
 void Simulation::Impl::Dispatch(const Action& action) {
@@ -165,6 +167,15 @@ arena::StepStatus Simulation::Step() {
   const arena::StepStatus status = m.arena->Step();
   if (status.ok) m.strikes.Update(m.arena.get());
   return status;
+}
+
+void Simulation::Command(Action action) {
+  Impl& m = *impl_;
+  if (action.robot != 0 && action.robot != 1) throw std::invalid_argument("command: robot must be 0 or 1");
+  action.at_s = m.arena->time_s();
+  // A deque keeps addresses: strike records point at their action.
+  m.commanded.push_back(std::move(action));
+  m.Dispatch(m.commanded.back());
 }
 
 bool Simulation::done() const { return impl_->arena->steps() >= impl_->total_steps; }

@@ -26,6 +26,14 @@ report then says "failed"); other errors of the C++ core are RuntimeError.
 import json as _json
 import os as _os
 
+# Installed under <prefix>/lib/python3/dist-packages/naobox: the data is in
+# <prefix>/share/naobox, wherever the prefix is (NAOBOX_DATA_DIR still wins).
+_installed_data = _os.path.normpath(_os.path.join(_os.path.dirname(__file__), "..", "..", "..", "..",
+                                                  "share", "naobox"))
+if not _os.environ.get("NAOBOX_DATA_DIR") and _os.path.isfile(
+        _os.path.join(_installed_data, "robots", "nao", "nao.urdf")):
+    _os.environ["NAOBOX_DATA_DIR"] = _installed_data
+
 from . import _naobox
 from ._naobox import InputError, Scenario, SimulationState
 
@@ -39,7 +47,7 @@ ROBOTS = ("red", "blue")
 
 
 def project_dir():
-    """The naobox source tree this module was built from (bundled models and scenarios)."""
+    """The folder with the bundled models and scenarios (docs/library.md says how it is found)."""
     return str(_naobox.project_dir())
 
 
@@ -207,6 +215,30 @@ class Simulation:
     def step_contact_impulse(self):
         """Sum of the robot-robot (and robot-prop) impulse magnitudes of the last step, N s."""
         return self._sim.step_contact_impulse
+
+    # --- commands -------------------------------------------------------------------
+    def command(self, robot, action=None, **kinds):
+        """Starts an action now for robot ("red", "blue", 0 or 1), as if the scenario
+        had it at this time: a pose, or a strike planned from the current state and
+        measured like the scenario's (it appears in strikes()). The action is what an
+        entry of the scenario's actions list holds, without at_s and robot, as a dict,
+        YAML text, or keywords:
+
+            sim.command("red", pose="guard")
+            sim.command("red", joints_deg={"RShoulderPitch": 40})
+            sim.command("red", punch={"limb": "RArm", "planner": "potential_field"})
+            sim.command("blue", {"step_strike": {"step_m": 0.03}})
+
+        Bad values raise InputError naming the field (file "<command>")."""
+        if action is None:
+            action = kinds
+        elif kinds:
+            raise TypeError("command: give the action as one dict or as keywords, not both")
+        if isinstance(action, dict):
+            action = _json.dumps(action)  # JSON is YAML
+        if not isinstance(action, str):
+            raise TypeError("command: action must be a dict or YAML text")
+        self._sim.command(robot, action)
 
     # --- snapshots ------------------------------------------------------------------
     def snapshot(self):

@@ -206,6 +206,14 @@ class PySimulation {
 
   double StepContactImpulse() const { return sim_->arena().step_contact_impulse_n_s(); }
 
+  // An action now, from its text (an action's mapping without at_s and robot).
+  void Command(const py::object& robot, const std::string& action_yaml) {
+    const int r = RobotIndex(robot);
+    const scenarios::Action action = scenarios::ParseCommand(sim_->scenario(), r, sim_->arena().time_s(), action_yaml);
+    py::gil_scoped_release release;  // a strike is planned here
+    sim_->Command(action);
+  }
+
   PyState Snapshot() {
     py::gil_scoped_release release;
     return PyState{sim_->Snapshot(), error_};
@@ -368,6 +376,7 @@ PYBIND11_MODULE(_naobox, m) {
       .def("link_names", &PySimulation::LinkNames, "robot"_a)
       .def("contacts", &PySimulation::Contacts, "floor"_a = false)
       .def_property_readonly("step_contact_impulse", &PySimulation::StepContactImpulse)
+      .def("command", &PySimulation::Command, "robot"_a, "action"_a)
       .def("snapshot", &PySimulation::Snapshot)
       .def("restore", &PySimulation::Restore, "state"_a)
       .def("report_json", &PySimulation::ReportJson);

@@ -144,3 +144,27 @@ def test_stepping_releases_the_gil(guard_text):
         ticks += 1
     thread.join()
     assert ticks > 1000
+
+
+def test_a_commanded_punch_is_the_scenarios_punch(root):
+    """Commanded at 0.3 s, the Table I potential-field punch is measured exactly
+    as the same punch written in the file at 0.3 s."""
+    text = (root / "scenarios" / "table1" / "bezier_potential_field.yaml").read_text()
+    text = text.replace("duration_s: 1.5", "duration_s: 1.0").replace("at_s: 0.0", "at_s: 0.3")
+    scheduled = naobox.Simulation(naobox.parse(text, file="t.yaml"))
+    scheduled.run_to_end()
+    head, _, _ = text.partition("actions:")
+    sim = naobox.Simulation(naobox.parse(head, file="t.yaml"))
+    sim.run_until(0.3)
+    sim.command("red", punch={"limb": "RArm", "target": "head", "planner": "potential_field"})
+    sim.run_to_end()
+    want, got = scheduled.report(), sim.report()
+    assert len(got["strikes"]) == 1 and got["strikes"][0]["result"] == "hit"
+    for report in (want, got):
+        for s in report["strikes"]:
+            s.pop("at_s")
+    assert got == want
+    with pytest.raises(naobox.InputError) as e:
+        sim.command("red", punch={"limb": "RArmm"})
+    assert e.value.file == "<command>" and e.value.field == "command.punch.limb"
+    assert "did you mean 'RArm'" in e.value.reason

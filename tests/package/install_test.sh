@@ -68,4 +68,17 @@ status=0
 [ "$status" -eq 2 ] || { cat "$tmp/probe.err"; fail "validate probe.yaml: exit $status, not 2"; }
 grep -qF "$prefix/share/naobox/robots/nao/absent.urdf" "$tmp/probe.err" ||
   { cat "$tmp/probe.err"; fail "the installed naobox does not look in $prefix/share/naobox"; }
+
+# The Python module, when the build has it (not under the sanitizers).
+module_init=$(find "$prefix" -path '*/dist-packages/naobox/__init__.py' | head -n 1)
+if [ -n "$module_init" ] && [ -x /usr/bin/python3 ]; then
+  say "importing the installed Python module"
+  cd "$prefix/share/naobox"
+  PYTHONPATH=$(dirname "$(dirname "$module_init")") /usr/bin/python3 -c "
+import naobox
+assert naobox.project_dir() == '$prefix/share/naobox', naobox.project_dir()
+print(naobox.run('scenarios/stand.yaml')['status'])" >"$tmp/python.out" 2>&1 ||
+    { cat "$tmp/python.out"; fail "the installed Python module"; }
+  grep -qx ok "$tmp/python.out" || { cat "$tmp/python.out"; fail "the installed Python module's run"; }
+fi
 say "ok ($(du -sh "$prefix" | cut -f1) installed)"

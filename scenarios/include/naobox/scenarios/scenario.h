@@ -69,7 +69,7 @@ struct Action {
   PunchAction punch;
   StepStrikeAction step_strike;
   KickAction kick;
-  int index = 0;  // position in the actions list, for messages ("actions[3]")
+  int index = 0;  // position in the actions list, for messages ("actions[3]"); -1 commanded (ParseCommand)
 };
 
 struct OutputSpec {
@@ -106,6 +106,13 @@ struct Scenario {
   // "actions[2].punch"; "" the document): for errors found after reading.
   std::map<std::string, input::Location> locations;
 };
+
+// One action, given while a fight runs (Simulation::Command, the Python
+// module): a mapping with the keys of an action in the file but at_s and
+// robot ("{punch: {limb: RArm, planner: potential_field}}", or JSON), read
+// and checked as the file's are; errors name the file "<command>" and the
+// fields "command.punch.limb" and so on.
+Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std::string& yaml);
 
 // `error` (from a library that knows fields, not files) placed in the
 // scenario's file: at the first of its fields the file sets, else at the

@@ -98,6 +98,10 @@ class Simulation {
   // Dispatches the actions due, advances one physics step and updates the
   // strikes. Returns the arena's status (a blow-up stops the run).
   arena::StepStatus Step();
+  // Starts `action` now (its at_s is set to the current time), as if the
+  // scenario had it here: a pose, or a strike planned from the current
+  // state and measured like the scenario's (ParseCommand makes one from text).
+  void Command(Action action);
   bool done() const;  // duration reached
   // Runs to the end; returns the first failure, if any.
   arena::StepStatus RunToEnd();
