@@ -72,20 +72,24 @@ def parse(yaml_text, file="<string>"):
 
 
 def scenario(obj):
-    """A Scenario from a Scenario (a copy), a path, or YAML text.
+    """A Scenario from a Scenario (a copy), a path, YAML text, or a dict of the
+    file's fields ({"name": "x", "robots": {"distance_m": 0.3}}; errors then
+    name the file "<dict>").
 
     A str is YAML text when it holds a line break or is not the name of an
     existing file (and does not end in .yaml/.yml); otherwise a path.
     """
     if isinstance(obj, Scenario):
         return obj.copy()
+    if isinstance(obj, dict):
+        return parse(_json.dumps(obj), file="<dict>")  # JSON is YAML
     if isinstance(obj, _os.PathLike):
         return load(obj)
     if isinstance(obj, str):
         if "\n" not in obj and (_os.path.isfile(obj) or obj.endswith((".yaml", ".yml"))):
             return load(obj)
         return parse(obj)
-    raise TypeError("expected a naobox.Scenario, a path or YAML text, got " + type(obj).__name__)
+    raise TypeError("expected a naobox.Scenario, a path, YAML text or a dict, got " + type(obj).__name__)
 
 
 def run_json(scenario_or_path_or_yaml):

@@ -168,3 +168,12 @@ def test_a_commanded_punch_is_the_scenarios_punch(root):
         sim.command("red", punch={"limb": "RArmm"})
     assert e.value.file == "<command>" and e.value.field == "command.punch.limb"
     assert "did you mean 'RArm'" in e.value.reason
+
+
+def test_a_scenario_from_a_dict(root):
+    sc = naobox.scenario({"name": "from-dict", "duration_s": 0.2, "robots": {"distance_m": 0.3}})
+    assert (sc.name, sc.duration_s, sc.distance_m) == ("from-dict", 0.2, 0.3)
+    assert naobox.run({"name": "from-dict", "duration_s": 0.05})["status"] == "ok"
+    with pytest.raises(naobox.InputError) as e:
+        naobox.scenario({"name": "x", "robots": {"distance_m": 9}})
+    assert (e.value.file, e.value.field) == ("<dict>", "robots.distance_m")
