@@ -58,7 +58,7 @@ IkStepResult IkStep(const robots::RobotModel& model, const robots::Kinematics& k
   return out;
 }
 
-double LimbReach(const robots::RobotModel& model, robots::LimbId limb) {
+double LimbLengthBound(const robots::RobotModel& model, robots::LimbId limb) {
   const robots::Limb& l = model.limb(limb);
   // Walk up from the tip to the first joint's child, summing joint offsets.
   const int first_joint = model.dof_joint(l.dofs.front()).child_link;
@@ -92,7 +92,7 @@ IkResult SolveIk(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
   const Eigen::Vector3d p_WS = kin.p_WJ[static_cast<size_t>(l.dofs.front())];  // limb root
   Eigen::Vector3d p = StrikingPoint(model, kin, limb);
   out.residual_m = (p_W_goal - p).norm();
-  const double reach = LimbReach(model, limb);
+  const double reach = LimbLengthBound(model, limb);
   if ((p_W_goal - p_WS).norm() > reach) {
     out.status = IkStatus::kUnreachable;
     std::ostringstream os;

@@ -195,11 +195,13 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
       target_radius = std::max(target_radius, (c - plan.target_point_W).norm() + BoundingRadius(s));
     }
     const double gap = (plan.target_point_W - p_root).norm() - target_radius;
-    const double reach = LimbReach(attacker, request.limb) + tip_extent;
+    const double reach = LimbLengthBound(attacker, request.limb) + tip_extent;
     if (gap > reach) {
       plan.status = PlanStatus::kUnreachable;
       plan.message = "target " + defender.link(plan.target_link).name + " is " + Fmt(gap) +
-                     " m from the limb's first joint, beyond its reach of " + Fmt(reach) + " m";
+                     " m from the limb's first joint, beyond the most the limb can reach, " + Fmt(reach) +
+                     " m (its segments end to end, " + Fmt(LimbLengthBound(attacker, request.limb)) +
+                     " m, plus the tip's collision shapes around its frame)";
       plan.residual_m = gap - reach;
       plan.raw_waypoints.push_back(q);
       return plan;

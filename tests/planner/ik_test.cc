@@ -140,11 +140,11 @@ TEST(IkTest, NearASingularityDampingBoundsTheStep) {
   }
 }
 
-TEST(IkTest, LimbReachIsTheSumOfTheChainOffsets) {
+TEST(IkTest, LimbLengthBoundIsTheSumOfTheChainOffsets) {
   // Shoulder -> elbow (0.105, 0.015, 0), elbow -> wrist 0.05595, wrist -> fist (0.05775, 0, -0.01231).
   const double expected = std::hypot(0.105, 0.015) + 0.05595 + std::hypot(0.05775, 0.01231);
-  EXPECT_NEAR(LimbReach(Nao(), robots::LimbId::kRArm), expected, 1e-12);
-  EXPECT_NEAR(LimbReach(Nao(), robots::LimbId::kLArm), expected, 1e-12);
+  EXPECT_NEAR(LimbLengthBound(Nao(), robots::LimbId::kRArm), expected, 1e-12);
+  EXPECT_NEAR(LimbLengthBound(Nao(), robots::LimbId::kLArm), expected, 1e-12);
 }
 
 TEST(IkTest, SolveReachesAPointInFrontOfTheFist) {

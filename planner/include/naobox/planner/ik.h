@@ -55,9 +55,11 @@ IkStepResult IkStep(const robots::RobotModel& model, const robots::Kinematics& k
                     robots::LimbId limb, const Eigen::VectorXd& q, const Eigen::Vector3d& dp_W,
                     const IkOptions& options = {});
 
-// Upper bound of the distance from the limb's first joint to its striking
-// point (sum of the chain's link offsets), m.
-double LimbReach(const robots::RobotModel& model, robots::LimbId limb);
+// The limb's segments end to end (the sum of the chain's joint offsets, m):
+// no configuration puts the tip frame farther from the first joint. Not
+// robots::LimbReach, the distance in the zero pose (what `naobox model`
+// prints), which is shorter where the offsets are not in line.
+double LimbLengthBound(const robots::RobotModel& model, robots::LimbId limb);
 
 enum class IkStatus {
   kConverged,    // within tolerance_m of the goal
