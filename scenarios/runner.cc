@@ -52,8 +52,10 @@ std::string MakeVideo(const fs::path& frames_dir, int fps, const fs::path& video
   const std::string pattern = (frames_dir / "frame_%06d.png").string();
   const std::string rate = std::to_string(fps);
   const std::string out = video.string();
+  // yuv420p needs even sides: an odd one is padded by a pixel (the frames keep their size).
   std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate, "-i", pattern,
-                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", out};
+                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+                                   "-pix_fmt", "yuv420p", out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -135,6 +137,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   }
   if (options.video && !out.frames)
     return bad_input("naobox run: error: --video: needs frames (drop --no-frames)");
+  // Before the run, not after it: a missing ffmpeg is known now.
+  if (options.video && !OnPath("ffmpeg")) {
+    return bad_input("naobox run: error: --video: ffmpeg is not installed (apt-get install ffmpeg); "
+                     "without --video the run writes the PNG frames only");
+  }
   if (const std::string why = CheckOutputSize(scenario, out); !why.empty()) {
     return bad_input("naobox run: error: --fps, --size: " + why);
   }
@@ -270,24 +277,25 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   }
 
   if (options.video) {
+    // A failed encode fails the run (exit 1): the fight's report and frames
+    // are complete, and no fight.mp4 is left (the staging folder goes).
+    auto video_failed = [&](const std::string& why) {
+      result.exit_code = 1;  // a run failure
+      result.error = "--video: " + why + "; no fight.mp4 (the report and the PNG frames in " +
+                     frames_dir.string() + " are complete)";
+      return result;
+    };
     std::error_code exists_ec;
-    if (!fs::is_directory(frames_dir, exists_ec)) {
-      log << "naobox: --video: the frames folder " << frames_dir.string() << " is gone; no video\n";
-    } else if (!OnPath("ffmpeg")) {
-      log << "naobox: --video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in "
-          << frames_dir.string() << "\n";
-    } else if (const std::string why = MakeVideo(frames_dir, out.fps, folder->Staged("fight.mp4"));
-               !why.empty()) {
-      log << "naobox: --video: " << why << "; the PNG frames are in " << frames_dir.string() << "\n";
-    } else {
-      try {
-        folder->Publish("fight.mp4", "fight.mp4");
-        if (!options.quiet)
-          log << "naobox: wrote " << (result.out_dir / "fight.mp4").string() << "\n";
-      } catch (const std::exception& e) {
-        log << "naobox: --video: " << e.what() << "\n";
-      }
+    if (!fs::is_directory(frames_dir, exists_ec)) return video_failed("the frames folder is gone");
+    if (const std::string why = MakeVideo(frames_dir, out.fps, folder->Staged("fight.mp4")); !why.empty()) {
+      return video_failed(why);
     }
+    try {
+      folder->Publish("fight.mp4", "fight.mp4");
+    } catch (const std::exception& e) {
+      return video_failed(e.what());
+    }
+    if (!options.quiet) log << "naobox: wrote " << (result.out_dir / "fight.mp4").string() << "\n";
   }
 
   if (options.profile) {
