@@ -212,8 +212,12 @@ std::vector<std::string> DofNames(const robots::RobotModel& model) {
   return names;
 }
 
+// A mapping of joint name to degrees: absolute angles (`base` null), or
+// offsets added to the angles of `base` (joints_offset_deg), the sum in the
+// joint's limits either way.
 void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& field,
-                   const robots::RobotModel& model, std::map<std::string, double>* out) {
+                   const robots::RobotModel& model, std::map<std::string, double>* out,
+                   const Eigen::VectorXd* base = nullptr, const std::string& base_name = "") {
   if (!node.IsMap()) r.Fail(node, field, "expected a mapping of joint name to angle in degrees");
   const std::vector<std::string> names = DofNames(model);
   for (auto it = node.begin(); it != node.end(); ++it) {
@@ -232,7 +236,30 @@ void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& f
                                   " (one motor drives both): set " + model.dof_name(j.mimic_dof) + " instead");
     }
     const double deg = 180.0 / std::numbers::pi;
-    (*out)[joint] = r.Number(it->second, path, j.lower_rad * deg, j.upper_rad * deg, "deg");
+    if (base == nullptr) {
+      (*out)[joint] = r.Number(it->second, path, j.lower_rad * deg, j.upper_rad * deg, "deg");
+      continue;
+    }
+    const double offset = r.Number(it->second, path, -360.0, 360.0, "deg");
+    const double from = (*base)[dof] * deg;
+    if (from + offset < j.lower_rad * deg - 1e-9 || from + offset > j.upper_rad * deg + 1e-9) {
+      r.Fail(it->second, path,
+             base_name + "'s " + input::FormatNumber(from) + " deg + " + input::FormatNumber(offset) + " = " +
+                 input::FormatNumber(from + offset) + " deg is outside the joint's limits [" +
+                 input::FormatNumber(j.lower_rad * deg) + ", " + input::FormatNumber(j.upper_rad * deg) + "] deg");
+    }
+    (*out)[joint] = offset;
+  }
+}
+
+// joints_offset_deg beside joints_deg: a joint in both is ambiguous.
+void RefuseBoth(const Reader& r, const YAML::Node& offsets, const std::string& field,
+                const std::map<std::string, double>& absolute) {
+  for (auto it = offsets.begin(); it != offsets.end(); ++it) {
+    if (absolute.count(it->first.Scalar())) {
+      r.Fail(it->first, field + "." + input::Printable(it->first.Scalar()),
+             "is in joints_deg too: give a joint an angle or an offset, not both");
+    }
   }
 }
 
@@ -254,16 +281,28 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
   int kinds = 0;
   for (const char* k : {"pose", "punch", "step_strike", "kick"}) kinds += an[k] ? 1 : 0;
   if (an["joints_deg"] && !an["pose"] && kinds == 0) kinds = 1;
+  if (an["joints_offset_deg"] && !an["pose"] && kinds == 0) {
+    r.Fail(an["joints_offset_deg"], field + ".joints_offset_deg", "needs a pose to be offset from (pose: guard, ...)");
+  }
   if (kinds != 1) {
     r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick");
   }
-  if (an["joints_deg"] && (an["punch"] || an["step_strike"] || an["kick"])) {
-    r.Fail(an["joints_deg"], field + ".joints_deg", "goes with a pose action only");
+  for (const char* key : {"joints_deg", "joints_offset_deg"}) {
+    if (an[key] && (an["punch"] || an["step_strike"] || an["kick"])) {
+      r.Fail(an[key], field + "." + key, "goes with a pose action only");
+    }
   }
   if (an["pose"] || an["joints_deg"]) {
     a->kind = Action::Kind::kPose;
     if (an["pose"]) a->pose.pose = r.Choice(an["pose"], field + ".pose", "pose", robots::PoseNames());
     if (an["joints_deg"]) ReadJointsDeg(r, an["joints_deg"], field + ".joints_deg", model, &a->pose.joints_deg);
+    if (const YAML::Node offsets = an["joints_offset_deg"]) {
+      Eigen::VectorXd base;
+      robots::NamedPose(model, a->pose.pose, &base);
+      RefuseBoth(r, offsets, field + ".joints_offset_deg", a->pose.joints_deg);
+      ReadJointsDeg(r, offsets, field + ".joints_offset_deg", model, &a->pose.joints_offset_deg, &base,
+                    a->pose.pose);
+    }
   } else if (const YAML::Node p = an["punch"]) {
     a->kind = Action::Kind::kPunch;
     const std::string pf = field + ".punch";
@@ -381,7 +420,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       const YAML::Node rn = n[kRobotNames[i]];
       if (!rn) continue;
       robot_nodes[i] = rn;
-      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg"});
+      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg", "joints_offset_deg"});
       RobotSpec& spec = s.robots[i];
       if (rn["urdf"]) {
         spec.urdf_field = r.String(rn["urdf"], field + ".urdf");
@@ -415,6 +454,14 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       ReadJointsDeg(r, robot_nodes[i]["joints_deg"], std::string("robots.") + kRobotNames[i] + ".joints_deg",
                     *s.robots[i].model, &s.robots[i].joints_deg);
     }
+    if (robot_nodes[i] && robot_nodes[i]["joints_offset_deg"]) {
+      const std::string field = std::string("robots.") + kRobotNames[i] + ".joints_offset_deg";
+      Eigen::VectorXd base;
+      robots::NamedPose(*s.robots[i].model, s.robots[i].pose, &base);
+      RefuseBoth(r, robot_nodes[i]["joints_offset_deg"], field, s.robots[i].joints_deg);
+      ReadJointsDeg(r, robot_nodes[i]["joints_offset_deg"], field, *s.robots[i].model, &s.robots[i].joints_offset_deg,
+                    &base, s.robots[i].pose);
+    }
   }
 
   if (const YAML::Node n = root["actions"]) {
@@ -432,7 +479,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       const YAML::Node an = n[i];
       const std::string field = "actions[" + std::to_string(i) + "]";
       r.Record(field, an);
-      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "punch", "step_strike", "kick"});
+      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick"});
       Action a;
       a.index = static_cast<int>(i);
       if (!an["at_s"]) r.Fail(an, field + ".at_s", "required: when the action starts, in s");
@@ -506,7 +553,7 @@ Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std:
   } catch (const YAML::Exception& e) {
     r.Fail(e.mark, "", "YAML syntax: " + e.msg);
   }
-  r.RequireMap(node, "command", {"pose", "joints_deg", "punch", "step_strike", "kick"});
+  r.RequireMap(node, "command", {"pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick"});
   const RobotSpec& spec = scenario.robots[robot];
   const std::shared_ptr<const robots::RobotModel> model =
       spec.model ? spec.model : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(spec.urdf));

@@ -28,6 +28,7 @@ Eigen::VectorXd StartPose(const robots::RobotModel& model, const RobotSpec& spec
   Eigen::VectorXd q;
   robots::NamedPose(model, spec.pose, &q);
   for (const auto& [joint, deg] : spec.joints_deg) q[model.FindDof(joint)] = deg * kDegToRad;
+  for (const auto& [joint, deg] : spec.joints_offset_deg) q[model.FindDof(joint)] += deg * kDegToRad;
   robots::ApplyMimic(model, &q);
   return robots::ClampToLimits(model, q);
 }
@@ -65,6 +66,8 @@ void Simulation::Impl::Dispatch(const Action& action) {
         goal[d] = deg * kDegToRad;
         if (std::find(dofs.begin(), dofs.end(), d) == dofs.end()) dofs.push_back(d);
       }
+      // Offsets go with a named pose, which already commands every joint.
+      for (const auto& [joint, deg] : action.pose.joints_offset_deg) goal[model.FindDof(joint)] += deg * kDegToRad;
       Eigen::VectorXd selected(static_cast<Eigen::Index>(dofs.size()));
       for (size_t i = 0; i < dofs.size(); ++i) selected[static_cast<Eigen::Index>(i)] = goal[dofs[i]];
       arena->CommandJoints(r, dofs, selected);

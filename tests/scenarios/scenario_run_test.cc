@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "naobox/robots/poses.h"
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/scenario.h"
 #include "naobox/scenarios/simulation.h"
@@ -77,6 +79,25 @@ TEST_F(ScenarioRunTest, OneUrdfIsParsedOnceAndSharedByBothRobotsAndTheArena) {
   const Simulation simulation(scenario);
   EXPECT_EQ(&simulation.arena().model(0), scenario.robots[0].model.get());
   EXPECT_EQ(&simulation.arena().model(1), scenario.robots[0].model.get());
+}
+
+TEST_F(ScenarioRunTest, JointOffsetsAreAddedToThePose) {
+  const fs::path file = dir_ / "offsets.yaml";
+  std::ofstream(file) << "name: offsets\nduration_s: 0.5\nrobots:\n"
+                         "  red: {pose: guard, joints_offset_deg: {RShoulderPitch: -10, LKneePitch: 5}}\n"
+                         "actions:\n  - {at_s: 0.1, robot: blue, pose: guard, joints_offset_deg: {HeadPitch: 10}}\n";
+  Simulation simulation(LoadScenario(file));
+  const robots::RobotModel& model = simulation.arena().model(0);
+  Eigen::VectorXd guard;
+  ASSERT_TRUE(robots::NamedPose(model, "guard", &guard));
+  const double deg = std::numbers::pi / 180.0;
+  const Eigen::VectorXd& q = simulation.arena().state(0).q;
+  EXPECT_NEAR(q[model.FindDof("RShoulderPitch")], guard[model.FindDof("RShoulderPitch")] - 10 * deg, 1e-12);
+  EXPECT_NEAR(q[model.FindDof("LKneePitch")], guard[model.FindDof("LKneePitch")] + 5 * deg, 1e-12);
+  EXPECT_NEAR(q[model.FindDof("LHipPitch")], guard[model.FindDof("LHipPitch")], 1e-12);  // the rest is the pose
+  ASSERT_TRUE(simulation.RunToEnd().ok);
+  const int head = model.FindDof("HeadPitch");
+  EXPECT_NEAR(simulation.arena().state(1).q[head], guard[head] + 10 * deg, 1 * deg);  // reached, within the servo's lag
 }
 
 TEST_F(ScenarioRunTest, EveryBundledScenarioRunsHeadlessWithItsFrames) {

@@ -30,6 +30,7 @@ struct RobotSpec {
   std::string urdf_field;      // as written, for messages
   std::string pose = "guard";  // start pose name
   std::map<std::string, double> joints_deg;  // start overrides by joint name, degrees
+  std::map<std::string, double> joints_offset_deg;  // added to the pose's angles, degrees
   // Loaded once by the reader, shared by both robots when their URDF is the
   // same file; null in a hand-made Scenario (the Simulation loads it then).
   std::shared_ptr<const robots::RobotModel> model;
@@ -38,6 +39,7 @@ struct RobotSpec {
 struct PoseAction {
   std::string pose;                          // empty: only joints_deg
   std::map<std::string, double> joints_deg;  // degrees
+  std::map<std::string, double> joints_offset_deg;  // added to the pose's angles, degrees (needs a pose)
 };
 
 // The strike actions hold the planners' own definitions, filled by the
