@@ -255,6 +255,7 @@ void ReadJointsDeg(const Reader& r, const YAML::Node& node, const std::string& f
 // joints_offset_deg beside joints_deg: a joint in both is ambiguous.
 void RefuseBoth(const Reader& r, const YAML::Node& offsets, const std::string& field,
                 const std::map<std::string, double>& absolute) {
+  if (!offsets.IsMap()) return;  // ReadJointsDeg says what it should be
   for (auto it = offsets.begin(); it != offsets.end(); ++it) {
     if (absolute.count(it->first.Scalar())) {
       r.Fail(it->first, field + "." + input::Printable(it->first.Scalar()),

@@ -220,6 +220,8 @@ std::vector<BadScenario> Cases() {
       {"offset and angle for one joint",
        "name: x\nrobots:\n  red: {joints_deg: {RElbowRoll: 30}, joints_offset_deg: {RElbowRoll: 5}}\n", 3,
        "robots.red.joints_offset_deg.RElbowRoll: is in joints_deg too"},
+      {"offsets as a list", "name: x\nrobots:\n  red: {joints_deg: {RElbowRoll: 30}, joints_offset_deg: [5]}\n", 3,
+       "robots.red.joints_offset_deg: expected a mapping of joint name"},
       {"offset without a pose", "name: x\nactions:\n  - {at_s: 0.1, robot: red, joints_offset_deg: {RElbowRoll: 5}}\n",
        3, "actions[0].joints_offset_deg: needs a pose"},
       {"negative effort scale", "name: x\nservo: {effort_scale: -1}\n", 2,
