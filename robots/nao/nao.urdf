@@ -9,7 +9,10 @@
     effort: NAOqi model limits as written into ros-naoqi naoV50 nao.urdf.
   * masses, centres of mass, inertia about the CoM (link axes): ros-naoqi naoV50 (= Aldebaran V5
     masses, B-Human massCalibrationH25V5.cfg); right side = exact mirror of the left side.
-  * shapes: own estimates sized to the datasheet envelope (574 x 311 x 275 mm), see NAO_FACTS.md 6.
+  * shapes: own estimates, sized to the datasheet envelope (574 x 311 x 275 mm) and to B-Human's
+    public SimRobot NAO shapes (torso box 100 x 120 x 190 mm; head sphere r 60 mm, its top at 574 mm;
+    hand box 90 x 50 x 55 mm to the curled fingers; sole box 160 x 88 mm, from railbot-v2
+    RobotDimensions.h).
   Frames: x forward, y left, z up; zero pose = legs straight, arms straight forward; every joint
   origin has rpy = 0. RHipYawPitch mimics LHipYawPitch (one motor on the real robot).
   Hands are closed fists: LFist/RFist are fixed joints to the striking-point frames l_fist/r_fist;

@@ -46,7 +46,7 @@ RobotModel* KinematicsTest::model_ = nullptr;
 
 TEST_F(KinematicsTest, ZeroPoseMatchesTheNamedOffsets) {
   const Kinematics kin = ForwardKinematics(m(), Eigen::VectorXd::Zero(m().num_dofs()));
-  // mm, from NAO_FACTS.md section 2.
+  // mm: the named offsets of Aldebaran's "H25 - Links" documentation (NeckOffsetZ, ShoulderOffsetY, ...).
   const double neck_z = 126.5, shoulder_y = 98, shoulder_z = 100, upper_arm = 105, elbow_y = 15,
                lower_arm = 55.95, hand_x = 57.75, hand_z = 12.31, hip_y = 50, hip_z = 85,
                thigh = 100, tibia = 102.9, foot = 45.19;
