@@ -7,6 +7,7 @@
 #include "naobox/render/renderer.h"
 #include "naobox/input/utf8.h"
 #include "naobox/scenarios/commands.h"
+#include "naobox/scenarios/names.h"
 #include "naobox/scenarios/runner.h"
 
 namespace naobox::scenarios {
@@ -65,9 +66,9 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   run->add_option("--size", run_options.size,
                   "frame size WIDTHxHEIGHT (default: the scenario's, 640x480)");
   run->add_option("--camera", run_options.camera,
-                  "side, front, overhead, attacker or orbit (default: the scenario's, side)");
+                  input::JoinNames(CameraNames()) + " (default: the scenario's, side)");
   run->add_flag("--video", run_options.video,
-                "also make fight.mp4 with ffmpeg, when it is installed");
+                "also make fight.mp4 with ffmpeg (refused before the run when ffmpeg is missing)");
   run->add_flag("--profile", run_options.profile, "print where the wall-clock time went");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
   run->footer(
@@ -79,8 +80,8 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   ValidateCommandOptions validate_options;
   CLI::App* validate = app.add_subcommand(
       "validate",
-      "Check a scenario (syntax, fields, ranges, names, action order, start poses) "
-      "without running it.");
+      "Check scenarios (syntax, fields, ranges, names, action order, start poses) "
+      "without running them.");
   validate->add_option("SCENARIO", validate_options.scenario_paths, "scenario YAML files")->required();
   validate->add_flag("-q,--quiet", validate_options.quiet, "print nothing but errors");
   validate->footer(

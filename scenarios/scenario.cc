@@ -385,7 +385,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
                "' must be letters, digits, '_', '-' or '.' (it names a folder)");
   }
   if (root["description"]) s.description = r.String(root["description"], "description");
-  if (root["duration_s"]) s.duration_s = r.Number(root["duration_s"], "duration_s", 0.0, 600.0, "s", true);
+  if (root["duration_s"]) s.duration_s = r.Number(root["duration_s"], "duration_s", kDurationRange);
   if (root["seed"]) s.seed = r.Integer(root["seed"], "seed", 0, 4294967295LL);
 
   if (const YAML::Node n = root["physics"]) r.Fields(n, "physics", arena::PhysicsDef::Fields(), &s.physics);
@@ -402,10 +402,8 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     def.distance_m = s.distance_m;
     if (const std::optional<input::InputError> e = def.Check()) throw Locate(s, *e);
   }
-  if (std::llround(s.duration_s / s.physics.step_s) < 1) {
-    r.Fail(root["duration_s"] ? root["duration_s"] : root, "duration_s",
-           "is shorter than one physics step (" + input::FormatNumber(s.physics.step_s) +
-               " s): the run would simulate nothing");
+  if (const std::string why = WhyNotDuration(s.duration_s, s.physics.step_s); !why.empty()) {
+    r.Fail(root["duration_s"] ? root["duration_s"] : root, "duration_s", why);
   }
 
   // Robots: models are loaded here so that joint names can be checked.
@@ -542,6 +540,14 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     r.Fail(root["output"] ? root["output"] : root, "output", why);
   }
   return s;
+}
+
+std::string WhyNotDuration(double duration_s, double step_s) {
+  if (std::string why = input::OutOfRange(duration_s, kDurationRange); !why.empty()) return why;
+  if (std::llround(duration_s / step_s) < 1) {
+    return "is shorter than one physics step (" + input::FormatNumber(step_s) + " s): the run would simulate nothing";
+  }
+  return "";
 }
 
 Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std::string& yaml) {

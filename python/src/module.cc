@@ -126,10 +126,8 @@ class PySimulation {
   // To the end; a blow-up ends the run without raising (the report says it).
   bool RunToEnd() {
     py::gil_scoped_release release;
-    while (error_.empty() && !sim_->done()) {
-      const arena::StepStatus status = sim_->Step();
-      if (!status.ok) error_ = status.error;
-    }
+    if (!error_.empty()) return false;  // a failed run does not go on
+    if (const arena::StepStatus status = sim_->RunToEnd(); !status.ok) error_ = status.error;
     return error_.empty();
   }
 
@@ -243,22 +241,14 @@ std::string RunJson(const Scenario& scenario) {
   {
     py::gil_scoped_release release;
     sim = std::make_unique<Simulation>(scenario);
-    while (error.empty() && !sim->done()) {
-      const arena::StepStatus status = sim->Step();
-      if (!status.ok) error = status.error;
-    }
+    if (const arena::StepStatus status = sim->RunToEnd(); !status.ok) error = status.error;
   }
   return sim->ReportJson(error);
 }
 
 void SetDuration(Scenario& s, double duration_s) {
-  if (!std::isfinite(duration_s) || duration_s <= 0.0 || duration_s > 600.0) {
-    throw input::InputError(input::Location{s.file.string(), 0, 0}, "duration_s",
-                            "must be in (0, 600] s, got " + std::to_string(duration_s));
-  }
-  if (std::llround(duration_s / s.physics.step_s) < 1) {
-    throw input::InputError(input::Location{s.file.string(), 0, 0}, "duration_s",
-                            "shorter than one physics step (" + std::to_string(s.physics.step_s) + " s)");
+  if (const std::string why = scenarios::WhyNotDuration(duration_s, s.physics.step_s); !why.empty()) {
+    throw input::InputError(input::Location{s.file.string(), 0, 0}, "duration_s", why);
   }
   s.duration_s = duration_s;
 }

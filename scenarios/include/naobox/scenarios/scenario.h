@@ -121,6 +121,12 @@ Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std:
 // nearest enclosing field it sets, else at the file.
 ScenarioError Locate(const Scenario& scenario, const input::InputError& error);
 
+// How long a scenario may run, s.
+inline constexpr input::Range kDurationRange{0.0, 600.0, true, "s"};
+// Why `duration_s` cannot be a scenario's with this physics step (out of
+// kDurationRange, or not one step long), or "".
+std::string WhyNotDuration(double duration_s, double step_s);
+
 // The names used in scenario files.
 inline constexpr const char* kRobotNames[2] = {"red", "blue"};
 
