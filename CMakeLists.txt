@@ -70,7 +70,7 @@ function(naobox_module name)
 endfunction()
 
 # The source folder: the tests' data, and the bundled data of a program run
-# from the build tree (an installed one finds its own, scenarios/data_dir.cc).
+# from the build tree (an installed one finds its own, scenarios/src/data_dir.cc).
 set(NAOBOX_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Dependencies point one way: input <- robots <- {planner, arena}; everything <- scenarios.

@@ -1,6 +1,9 @@
+# scenarios/: the bundled scenario files (*.yaml, table1/) are data; the
+# module's code is under src/ and its public headers under include/.
 naobox_module(scenarios
-  SOURCES model_command.cc scenario.cc names.cc simulation.cc strikes.cc runner.cc scene_builder.cc timeseries.cc
-          run_commands.cc table_command.cc output_folder.cc command_line.cc data_dir.cc
+  SOURCES src/model_command.cc src/scenario.cc src/names.cc src/simulation.cc src/strikes.cc src/runner.cc
+          src/scene_builder.cc src/timeseries.cc src/run_commands.cc src/table_command.cc src/output_folder.cc
+          src/command_line.cc src/data_dir.cc
   PUBLIC_DEPS naobox::input naobox::robots naobox::planner naobox::arena
   PRIVATE_DEPS naobox::render yaml-cpp nlohmann_json::nlohmann_json
                CLI11::CLI11)
@@ -13,9 +16,9 @@ set(_data_dir_definitions
   NAOBOX_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/naobox"
   NAOBOX_BUILD_DIR="${CMAKE_BINARY_DIR}"
   NAOBOX_SOURCE_DIR="${NAOBOX_SOURCE_DIR}")
-set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS "${_data_dir_definitions}")
+set_source_files_properties(src/data_dir.cc PROPERTIES COMPILE_DEFINITIONS "${_data_dir_definitions}")
 
-add_executable(naobox main.cc)
+add_executable(naobox src/main.cc)
 target_compile_options(naobox PRIVATE ${NAOBOX_WARNINGS})
 target_link_libraries(naobox PRIVATE naobox::scenarios)
 # build/naobox: the command users type.
@@ -26,4 +29,4 @@ install(TARGETS naobox EXPORT naoboxTargets RUNTIME DESTINATION ${CMAKE_INSTALL_
 file(GLOB _bundled_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 install(FILES ${_bundled_scenarios} DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios)
 install(DIRECTORY table1 DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios FILES_MATCHING PATTERN "*.yaml")
-target_link_libraries(naobox_scenarios PRIVATE ${CMAKE_DL_LIBS})  # dladdr, in data_dir.cc
+target_link_libraries(naobox_scenarios PRIVATE ${CMAKE_DL_LIBS})  # dladdr, in src/data_dir.cc
