@@ -24,6 +24,8 @@ struct RunOptions {
   bool video = false;     // fight.mp4 from the frames with ffmpeg, when installed
   bool profile = false;   // wall-clock split of physics, rendering and encoding on `log`
   bool force = false;     // write into a folder that holds files naobox did not write
+  bool replay = true;     // replay.html: the fight in a browser (docs/replay.md); --no-replay
+  bool plots = true;      // plots/ and contact_sheet.png (matplotlib); --no-plots
   // Non-zero (a signal number, set by a signal handler) stops the run at the
   // next step: it ends as a failed run.
   const std::atomic<int>* stop_signal = nullptr;
