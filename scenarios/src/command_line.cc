@@ -69,6 +69,9 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
                   input::JoinNames(CameraNames()) + " (default: the scenario's, side)");
   run->add_flag("--video", run_options.video,
                 "also make fight.mp4 with ffmpeg (refused before the run when ffmpeg is missing)");
+  run->add_flag("--no-replay", run_options.no_replay, "do not write replay.html (the fight in a browser)");
+  run->add_flag("--no-plots", run_options.no_plots,
+                "do not write plots/ and contact_sheet.png (they need python3-matplotlib)");
   run->add_flag("--profile", run_options.profile, "print where the wall-clock time went");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
   run->footer(

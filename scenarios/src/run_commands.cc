@@ -65,6 +65,8 @@ bool ToRunOptions(const RunCommandOptions& options, RunOptions* run, std::string
   run->video = options.video;
   run->profile = options.profile;
   run->force = options.force;
+  run->replay = !options.no_replay;
+  run->plots = !options.no_plots;
   run->stop_signal = options.stop_signal;
   return true;
 }

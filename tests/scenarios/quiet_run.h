@@ -16,6 +16,9 @@ inline RunCommandOptions QuietRunOptions(const std::filesystem::path& scenario,
   options.out_dir = out.string();
   options.no_frames = !frames;
   options.quiet = true;
+  // The browser replay and the plots have their own tests; the rest skip them.
+  options.no_replay = true;
+  options.no_plots = true;
   return options;
 }
 

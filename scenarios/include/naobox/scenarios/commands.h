@@ -41,6 +41,8 @@ struct RunCommandOptions {
   bool video = false;
   bool profile = false;
   bool force = false;  // write beside files naobox did not write (docs/report.md)
+  bool no_replay = false;  // no replay.html
+  bool no_plots = false;   // no plots/ and contact_sheet.png
   const std::atomic<int>* stop_signal = nullptr;  // see RunOptions::stop_signal
 };
 // The command line's part of RunOptions (--size parsed, the rest copied);
