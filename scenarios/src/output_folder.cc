@@ -38,20 +38,31 @@ constexpr std::string_view kMarkerTempPrefix = ".naobox-output.tmp-";
 // How many foreign names a refusal lists before "and N more".
 constexpr size_t kNamesShown = 3;
 
-bool IsFramesFolderName(std::string_view name) {
-  return name == "frames" || name == "frames.partial";
+// The output entries that are folders; each holds only files of its own kind.
+bool IsOutputFolderName(std::string_view name) {
+  return name == "frames" || name == "frames.partial" || name == "plots";
 }
 
+bool IsNumberedName(std::string_view name, std::string_view prefix, std::string_view suffix);
+
 // frame_000001.png ...: the only files naobox puts in a frames folder.
-bool IsFrameFileName(std::string_view name) {
-  constexpr std::string_view kPrefix = "frame_", kSuffix = ".png";
-  if (name.size() <= kPrefix.size() + kSuffix.size() || !name.starts_with(kPrefix) ||
-      !name.ends_with(kSuffix)) {
+bool IsFrameFileName(std::string_view name) { return IsNumberedName(name, "frame_", ".png"); }
+
+// "<prefix><digits><suffix>".
+bool IsNumberedName(std::string_view name, std::string_view prefix, std::string_view suffix) {
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix)) {
     return false;
   }
-  const std::string_view digits =
-      name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  const std::string_view digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
   return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// plots/: fight.png and strike_01.png ... (docs/report.md).
+bool IsPlotFileName(std::string_view name) { return name == "fight.png" || IsNumberedName(name, "strike_", ".png"); }
+
+// What naobox puts in its output folder `folder`.
+bool BelongsIn(std::string_view folder, std::string_view file) {
+  return folder == "plots" ? IsPlotFileName(file) : IsFrameFileName(file);
 }
 
 bool IsStagingName(std::string_view name) {
@@ -77,17 +88,19 @@ bool IsRealFolder(const fs::path& p) {
 }
 
 // Sums the sizes of the files below `p` into *bytes; false when anything in
-// it is not what naobox writes there (`staging`: a run's staging folder).
+// it is not what naobox writes there (`staging`: a run's staging folder, else
+// the output folder named `p`'s file name).
 bool HoldsOnlyNaoboxFiles(const fs::path& p, bool staging, std::uintmax_t* bytes) {
+  const std::string folder = p.filename().string();
   std::error_code ec;
   for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     std::error_code size_ec;
-    if (staging && IsOutputName(name) && !IsFramesFolderName(name) && IsRegularFile(it->path())) {
+    if (staging && IsOutputName(name) && !IsOutputFolderName(name) && IsRegularFile(it->path())) {
       *bytes += fs::file_size(it->path(), size_ec);
-    } else if (staging && name == "frames" && IsRealFolder(it->path())) {
+    } else if (staging && (name == "frames" || name == "plots") && IsRealFolder(it->path())) {
       if (!HoldsOnlyNaoboxFiles(it->path(), false, bytes)) return false;
-    } else if (!staging && IsFrameFileName(name) && IsRegularFile(it->path())) {
+    } else if (!staging && BelongsIn(folder, name) && IsRegularFile(it->path())) {
       *bytes += fs::file_size(it->path(), size_ec);
     } else {
       return false;
@@ -126,7 +139,7 @@ Contents Survey(const fs::path& dir) {
     }
     bool ours = std::find(listed.begin(), listed.end(), name) != listed.end();
     std::uintmax_t bytes = 0;
-    if (ours && IsFramesFolderName(name)) {
+    if (ours && IsOutputFolderName(name)) {
       ours = IsRealFolder(it->path()) && HoldsOnlyNaoboxFiles(it->path(), false, &bytes);
     } else if (ours && IsStagingName(name)) {
       ours = IsRealFolder(it->path()) && HoldsOnlyNaoboxFiles(it->path(), true, &bytes);
@@ -278,7 +291,8 @@ std::string HumanBytes(std::uintmax_t bytes) {
 const std::vector<std::string>& OutputFolder::OutputNames() {
   static const std::vector<std::string> names{
       "report.json", "timeseries.csv", "timeseries.csv.partial",
-      "frames",      "frames.partial", "fight.mp4"};
+      "frames",      "frames.partial", "fight.mp4",
+      "replay.html", "plots",          "contact_sheet.png"};
   return names;
 }
 
