@@ -5,6 +5,7 @@ naobox_module(render
     camera.cc
     font.cc
     gl_functions.cc
+    look.cc
     meshes.cc
     overlay.cc
     png_writer.cc

@@ -9,8 +9,8 @@
 namespace naobox::render {
 namespace {
 
-constexpr std::array<std::string_view, 5> kPresetNames = {"side", "front", "overhead", "attacker",
-                                                          "orbit"};
+constexpr std::array<std::string_view, 6> kPresetNames = {"side",     "front", "overhead",
+                                                          "attacker", "orbit", "strike"};
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFovYRad = 40.0 * kPi / 180.0;
 // Fraction of the half field of view that the fitted box may fill: leaves a
@@ -19,6 +19,12 @@ constexpr double kFillFraction = 0.82;
 // A fitted box never shrinks below this half-extent (m), so that a lone robot
 // or a crouch does not zoom in absurdly close.
 constexpr double kMinHalfExtentM = 0.22;
+// The strike camera's region never shrinks below this half-extent (m): a fist
+// and a head fill the frame without the lens ending up inside the arm.
+constexpr double kStrikeMinHalfExtentM = 0.10;
+// Its elevation above the horizontal: low, so the fist and the face it goes
+// for are seen from the side, not from above the shoulders.
+constexpr double kStrikeElevationDeg = 20.0;
 
 struct Box3 {
   Eigen::Vector3d min_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -44,6 +50,15 @@ Eigen::Vector3d HalfExtents(const Primitive& primitive) {
   return Eigen::Vector3d::Zero();
 }
 
+// The box grown about its centre to at least `min_half_m` each way.
+Box3 GrownAbout(Box3 box, double min_half_m) {
+  const Eigen::Vector3d center_W = 0.5 * (box.min_W + box.max_W);
+  const Eigen::Vector3d half_W = (0.5 * (box.max_W - box.min_W)).cwiseMax(Eigen::Vector3d::Constant(min_half_m));
+  box.min_W = center_W - half_W;
+  box.max_W = center_W + half_W;
+  return box;
+}
+
 Box3 SceneBox(const Scene& scene) {
   Box3 box;
   for (const Primitive& primitive : scene.primitives) {
@@ -61,12 +76,28 @@ Box3 SceneBox(const Scene& scene) {
     box.Add(Eigen::Vector3d(ring.center_W.x() + ring.half_size_m,
                             ring.center_W.y() + ring.half_size_m, ring.post_height_m));
   }
-  const Eigen::Vector3d center_W = 0.5 * (box.min_W + box.max_W);
-  const Eigen::Vector3d half_W =
-      (0.5 * (box.max_W - box.min_W)).cwiseMax(Eigen::Vector3d::Constant(kMinHalfExtentM));
-  box.min_W = center_W - half_W;
-  box.max_W = center_W + half_W;
+  return GrownAbout(box, kMinHalfExtentM);
+}
+
+// The ring as drawn: the mat's square, up to the top of the corner posts.
+Box3 RingBox(const Ring& ring) {
+  Box3 box;
+  double half = RingHalfSize(ring);
+  for (const Eigen::Vector2d& corner : RingPostCorners(ring)) {
+    half = std::max(half, (corner - ring.center_W).cwiseAbs().maxCoeff() + kRingPostRadiusM);
+  }
+  box.Add(Eigen::Vector3d(ring.center_W.x() - half, ring.center_W.y() - half, 0.0));
+  box.Add(Eigen::Vector3d(ring.center_W.x() + half, ring.center_W.y() + half, RingPostHeight(ring)));
   return box;
+}
+
+// The strike camera's region: the focus box, grown about its centre to at
+// least kStrikeMinHalfExtentM each way.
+Box3 FocusBox(const Focus& focus) {
+  Box3 box;
+  box.Add(focus.min_W);
+  box.Add(focus.max_W);
+  return GrownAbout(box, kStrikeMinHalfExtentM);
 }
 
 // Direction from the target to the eye for an azimuth (from +x, towards +y)
@@ -144,11 +175,17 @@ CameraView FitCamera(CameraPreset preset, const Scene& scene, double aspect) {
                    FitDistance(box, center_W, backward_W, z_W, aspect));
     }
     case CameraPreset::kOverhead: {
-      // Straight down: image up is +y, so x runs to the right as in the side view.
+      // Straight down: image up is +y, so x runs to the right as in the side
+      // view. The whole ring stays in view, mat and posts, with the robots
+      // wherever they are (in the ring or thrown out of it).
+      Box3 wide = RingBox(scene.ring);
+      wide.Add(box.min_W);
+      wide.Add(box.max_W);
+      const Eigen::Vector3d wide_center_W = 0.5 * (wide.min_W + wide.max_W);
       const Eigen::Vector3d backward_W = z_W;
       const Eigen::Vector3d up_W = Eigen::Vector3d::UnitY();
-      return Place(box, center_W, backward_W, up_W,
-                   FitDistance(box, center_W, backward_W, up_W, aspect));
+      return Place(wide, wide_center_W, backward_W, up_W,
+                   FitDistance(wide, wide_center_W, backward_W, up_W, aspect));
     }
     case CameraPreset::kAttacker: {
       // Behind red (-x), offset to its right (-y) and above the head; aimed a
@@ -168,6 +205,27 @@ CameraView FitCamera(CameraPreset preset, const Scene& scene, double aspect) {
       const double tan_half = std::tan(0.5 * kFovYRad) * kFillFraction * std::min(1.0, aspect);
       const double distance = radius / std::sin(std::atan(tan_half));
       return Place(box, center_W, backward_W, z_W, distance);
+    }
+    case CameraPreset::kStrike: {
+      // Without a focus: the side view of the whole scene.
+      Eigen::Vector3d side_W = -Eigen::Vector3d::UnitY();
+      Box3 region = box;
+      if (scene.focus.has_value()) {
+        const Box3 focus_box = FocusBox(*scene.focus);
+        const Eigen::Vector3d horizontal(scene.focus->side_W.x(), scene.focus->side_W.y(), 0.0);
+        // (A box of non-finite or absurd size, e.g. an empty Eigen box, is no focus.)
+        constexpr double kMaxFocusSizeM = 1e3;
+        if (focus_box.min_W.allFinite() && focus_box.max_W.allFinite() &&
+            (focus_box.max_W - focus_box.min_W).maxCoeff() < kMaxFocusSizeM) {
+          region = focus_box;
+        }
+        if (horizontal.allFinite() && horizontal.norm() > 1e-9) side_W = horizontal.normalized();
+      }
+      const double elevation = Deg(kStrikeElevationDeg);
+      const Eigen::Vector3d backward_W = std::cos(elevation) * side_W + std::sin(elevation) * z_W;
+      const Eigen::Vector3d target_W = 0.5 * (region.min_W + region.max_W);
+      return Place(region, target_W, backward_W, z_W,
+                   FitDistance(region, target_W, backward_W, z_W, aspect));
     }
   }
   return Place(box, center_W, Backward(Deg(-90.0), Deg(14.0)), z_W, 2.0);

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "naobox/render/image.h"
+#include "naobox/render/labels.h"
 #include "naobox/render/scene.h"
 
 namespace naobox::render::internal {
@@ -27,22 +29,39 @@ void DrawText(std::string_view utf8, int x, int y, int scale, Rgb color, Image* 
 // Multiplies the pixels of [x0, x1) x [y0, y1) by factor, clipped to the image.
 void DarkenRect(int x0, int y0, int x1, int y1, float factor, Image* image);
 
-// A label's box in pixels: top-left corner and size.
-struct LabelBox {
-  int x = 0, y = 0, width = 0, height = 0;
-  bool Overlaps(const LabelBox& o) const {
-    return x < o.x + o.width && o.x < x + width && y < o.y + o.height && o.y < y + height;
-  }
+// What PlaceLabels needs of one label: where its marker is on screen and
+// the label's size.
+struct LabelRequest {
+  Eigen::Vector2d anchor_px = Eigen::Vector2d::Zero();  // marker centre, x right, y down
+  double radius_px = 0.0;                               // marker disc radius
+  int width = 0, height = 0;                            // the label's box
+  // How many of PlaceLabels' discs (the first ones) this label keeps clear
+  // of: its own marker's and earlier ones, so that a later marker never
+  // moves it. -1: all of them.
+  int discs_to_avoid = -1;
 };
-// Moves boxes (in order, each wanted beside its marker) so that none
-// overlaps an earlier one or `reserved` (the overlay panels): each tries its
-// place, then steps down and up by its height until free; all stay in the
-// image_width x image_height frame.
-std::vector<LabelBox> PlaceLabels(const std::vector<LabelBox>& wanted, const std::vector<LabelBox>& reserved,
-                                  int image_width, int image_height);
 
-// Time, overlay lines, scoreboard and marker labels. clip_from_world projects
-// marker positions to place their labels.
+// Places the labels in order (labels.h, LayoutMarkerLabels, says where):
+// none overlaps an earlier one or `reserved` (the overlay panels), all lie in
+// the image; where possible none covers a disc of `discs` (the markers,
+// LabelRequest::discs_to_avoid). A
+// label with no free place gets nullopt.
+std::vector<std::optional<LabelRect>> PlaceLabels(const std::vector<LabelRequest>& requests,
+                                                  const std::vector<LabelRect>& reserved,
+                                                  const std::vector<LabelRect>& discs, int image_width,
+                                                  int image_height, int scale);
+
+// The panels and labels of a frame, as LayoutMarkerLabels and OverlayPanels
+// give them.
+struct OverlayLayout {
+  std::vector<LabelRect> panels;  // [0]: top-left block; [1]: scoreboard, if any
+  std::vector<MarkerLabel> labels;
+};
+OverlayLayout LayoutOverlay(const Scene& scene, const Eigen::Matrix4d& clip_from_world, int image_width,
+                            int image_height);
+
+// Time, overlay lines, scoreboard and marker labels with their leader lines.
+// clip_from_world projects marker positions to place their labels.
 void DrawOverlay(const Scene& scene, const Eigen::Matrix4d& clip_from_world, Image* image);
 
 }  // namespace naobox::render::internal

@@ -1,4 +1,5 @@
 #include "naobox/render/renderer.h"
+#include "naobox/render/look.h"
 
 #include <algorithm>
 #include <array>
@@ -45,18 +46,7 @@ constexpr int CylinderSlot(int lod) { return 1 + kLods + lod; }
 constexpr double kMinScaleM = 1e-5;
 // Shadows lie this far above z = 0 so that they win the depth test against the mat.
 constexpr double kShadowLiftM = 0.0015;
-constexpr double kOuterFloorHalfSizeM = 4.0;
-constexpr double kMatThicknessM = 0.03;
-constexpr double kPostRadiusM = 0.025;
-constexpr double kRopeRadiusM = 0.007;
-
-// Linear RGB.
-constexpr Color kFloorColor{0.05f, 0.05f, 0.06f, 1.0f};
-constexpr Color kMatColor{0.62f, 0.62f, 0.58f, 1.0f};
-constexpr Color kBorderColor{0.03f, 0.22f, 0.16f, 1.0f};
-constexpr Color kPostColor{0.55f, 0.56f, 0.58f, 1.0f};
-constexpr Color kRopeColor{0.85f, 0.85f, 0.82f, 1.0f};
-constexpr std::array<float, 4> kClearColorSrgb = {0.16f, 0.17f, 0.20f, 1.0f};
+// The ring's sizes and colours and the lighting: look.h.
 constexpr std::array<float, 4> kShadowColor = {0.0f, 0.0f, 0.0f, 0.45f};
 
 // Lighting runs per vertex (Gouraud): on llvmpipe the per-fragment version
@@ -71,6 +61,7 @@ layout(location = 7) in vec4 i_color;        // linear RGB
 uniform mat4 u_clip_from_world;
 uniform vec3 u_to_light_W;  // unit vector towards the directional light
 uniform int u_emissive;     // 1 for markers: bright whatever the light
+uniform vec3 u_light_terms; // ambient, ambient towards the sky, diffuse (look.h)
 out vec3 v_color_srgb;
 void main() {
   gl_Position = u_clip_from_world * (i_model * vec4(a_position, 1.0));
@@ -78,8 +69,8 @@ void main() {
   vec3 n = normalize(mat3(i_model) * (a_normal * i_inv_scale2));
   float diffuse = max(dot(n, u_to_light_W), 0.0);
   // Ambient rises a little towards the sky so that faces away from the light keep their shape.
-  float ambient = 0.26 + 0.08 * n.z;
-  vec3 linear = i_color.rgb * (u_emissive == 1 ? 0.8 + 0.35 * diffuse : ambient + 0.78 * diffuse);
+  float ambient = u_light_terms.x + u_light_terms.y * n.z;
+  vec3 linear = i_color.rgb * (u_emissive == 1 ? 0.8 + 0.35 * diffuse : ambient + u_light_terms.z * diffuse);
   v_color_srgb = pow(clamp(linear, 0.0, 1.0), vec3(1.0 / 2.2));
 }
 )";
@@ -170,66 +161,6 @@ Eigen::Isometry3d Translation(double x, double y, double z) {
   return X;
 }
 
-// Cylinder pose whose local z runs from a to b.
-Eigen::Isometry3d Segment(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b_W - a_W).toRotationMatrix();
-  X.translation() = 0.5 * (a_W + b_W);
-  return X;
-}
-
-// The ring: outer floor, mat with border, corner posts and ropes.
-void AddRing(const Ring& ring, const LodChooser& lod, Runs* runs) {
-  std::vector<Instance>* boxes = &(*runs)[kBoxSlot];
-  const double cx = ring.center_W.x(), cy = ring.center_W.y();
-  const double h = std::max(ring.half_size_m, 0.05);
-  const double b = std::clamp(ring.border_m, 0.0, 0.5 * h);
-  const double mat_z = -0.5 * kMatThicknessM;  // mat top at z = 0
-  // Outer floor slightly below the mat's bottom edge.
-  boxes->push_back(MakeInstance(
-      Translation(cx, cy, -kMatThicknessM - 0.005),
-      Eigen::Vector3d(2 * kOuterFloorHalfSizeM, 2 * kOuterFloorHalfSizeM, 0.01), kFloorColor));
-  boxes->push_back(MakeInstance(Translation(cx, cy, mat_z),
-                                Eigen::Vector3d(2 * (h - b), 2 * (h - b), kMatThicknessM),
-                                kMatColor));
-  if (b > 0.0) {
-    // Four strips that tile the border without overlapping (no z-fighting).
-    for (int sign : {-1, 1}) {
-      boxes->push_back(MakeInstance(Translation(cx, cy + sign * (h - 0.5 * b), mat_z),
-                                    Eigen::Vector3d(2 * h, b, kMatThicknessM), kBorderColor));
-      boxes->push_back(MakeInstance(Translation(cx + sign * (h - 0.5 * b), cy, mat_z),
-                                    Eigen::Vector3d(b, 2 * (h - b), kMatThicknessM), kBorderColor));
-    }
-  }
-  const double post_height = std::max(ring.post_height_m, 0.05);
-  const double c = h - 0.5 * b;  // posts stand on the border's corners
-  const std::array<Eigen::Vector2d, 4> corners = {
-      Eigen::Vector2d(cx - c, cy - c), Eigen::Vector2d(cx + c, cy - c),
-      Eigen::Vector2d(cx + c, cy + c), Eigen::Vector2d(cx - c, cy + c)};
-  for (const Eigen::Vector2d& corner : corners) {
-    const Eigen::Isometry3d X = Translation(corner.x(), corner.y(), 0.5 * post_height);
-    (*runs)[CylinderSlot(lod(X.translation(), kPostRadiusM))].push_back(
-        MakeInstance(X, Eigen::Vector3d(kPostRadiusM, kPostRadiusM, post_height), kPostColor));
-  }
-  const int ropes = std::clamp(ring.rope_count, 0, 16);
-  for (int r = 0; r < ropes; ++r) {
-    // Evenly spaced, the top rope just under the post tops.
-    const double z = post_height * 0.92 * (r + 1) / ropes;
-    for (std::size_t k = 0; k < corners.size(); ++k) {
-      const Eigen::Vector2d& a = corners[k];
-      const Eigen::Vector2d& e = corners[(k + 1) % corners.size()];
-      const Eigen::Isometry3d X =
-          Segment(Eigen::Vector3d(a.x(), a.y(), z), Eigen::Vector3d(e.x(), e.y(), z));
-      // A rope is long: choose its detail at the nearer end.
-      const Eigen::Vector3d a_W(a.x(), a.y(), z), e_W(e.x(), e.y(), z);
-      const int detail = std::max(lod(a_W, kRopeRadiusM), lod(e_W, kRopeRadiusM));
-      (*runs)[CylinderSlot(detail)].push_back(
-          MakeInstance(X, Eigen::Vector3d(kRopeRadiusM, kRopeRadiusM, (e - a).norm()), kRopeColor));
-    }
-  }
-}
-
 Instance PrimitiveInstance(const Primitive& primitive) {
   switch (primitive.type) {
     case PrimitiveType::kBox:
@@ -244,6 +175,21 @@ Instance PrimitiveInstance(const Primitive& primitive) {
           primitive.color);
   }
   return MakeInstance(primitive.X_WP, Eigen::Vector3d::Zero(), primitive.color);
+}
+
+// The ring's primitives, each round one at the detail its nearer end needs
+// (a rope is long).
+void AddRing(const Ring& ring, const LodChooser& lod, Runs* runs) {
+  for (const Primitive& p : RingPrimitives(ring)) {
+    const Instance instance = PrimitiveInstance(p);
+    if (p.type == PrimitiveType::kBox) {
+      (*runs)[kBoxSlot].push_back(instance);
+      continue;
+    }
+    const Eigen::Vector3d axis = p.X_WP.linear().col(2) * (0.5 * p.length_m);
+    const int detail = std::max(lod(p.X_WP.translation() - axis, p.radius_m), lod(p.X_WP.translation() + axis, p.radius_m));
+    (*runs)[p.type == PrimitiveType::kSphere ? SphereSlot(detail) : CylinderSlot(detail)].push_back(instance);
+  }
 }
 
 std::array<float, 16> ToFloat(const Eigen::Matrix4d& m) {
@@ -301,7 +247,7 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> framebuffer;
 
   GLuint program = 0, shadow_program = 0;
-  GLint u_clip_from_world = -1, u_emissive = -1, u_to_light = -1;
+  GLint u_clip_from_world = -1, u_emissive = -1, u_to_light = -1, u_light_terms = -1;
   GLint u_shadow_clip_from_world = -1, u_flatten = -1, u_shadow_color = -1;
   std::array<GLuint, kMeshSlots> vaos{};
   std::array<GLuint, kMeshSlots> vertex_buffers{};
@@ -459,6 +405,7 @@ void Renderer::Impl::Create() {
   u_clip_from_world = gl.GetUniformLocation(program, "u_clip_from_world");
   u_emissive = gl.GetUniformLocation(program, "u_emissive");
   u_to_light = gl.GetUniformLocation(program, "u_to_light_W");
+  u_light_terms = gl.GetUniformLocation(program, "u_light_terms");
   shadow_program = Link(kShadowVertexShader, kShadowFragmentShader);
   u_shadow_clip_from_world = gl.GetUniformLocation(shadow_program, "u_clip_from_world");
   u_flatten = gl.GetUniformLocation(shadow_program, "u_flatten");
@@ -568,8 +515,11 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
   // Orphan and refill: lets the driver skip waiting on the previous frame.
   gl.BufferData(GL_ARRAY_BUFFER, std::max<GLsizeiptr>(bytes, 1), instances.data(), GL_STREAM_DRAW);
 
-  // Light from above, behind the side camera's left shoulder.
-  const Eigen::Vector3d to_light_W = Eigen::Vector3d(-0.35, -0.55, 1.0).normalized();
+  const Lighting& lighting = FrameLighting();
+  const Eigen::Vector3d& to_light_W = lighting.to_light_W;
+  const std::array<float, 3> light_terms_f = {static_cast<float>(lighting.ambient),
+                                              static_cast<float>(lighting.ambient_sky),
+                                              static_cast<float>(lighting.diffuse)};
   const std::array<float, 16> clip_f = ToFloat(clip_from_world);
   const std::array<float, 16> flatten_f = ToFloat(FlattenAlong(to_light_W, kShadowLiftM));
   const std::array<float, 3> to_light_f = {static_cast<float>(to_light_W.x()),
@@ -578,11 +528,12 @@ void Renderer::Impl::RenderFrame(const Scene& scene, const CameraView& camera, I
 
   gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
   gl.Viewport(0, 0, options.width, options.height);
-  gl.ClearColor(kClearColorSrgb[0], kClearColorSrgb[1], kClearColorSrgb[2], kClearColorSrgb[3]);
+  gl.ClearColor(lighting.clear_srgb[0], lighting.clear_srgb[1], lighting.clear_srgb[2], 1.0f);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   gl.UseProgram(program);
   gl.UniformMatrix4fv(u_clip_from_world, 1, GL_FALSE, clip_f.data());
   gl.Uniform3fv(u_to_light, 1, to_light_f.data());
+  gl.Uniform3fv(u_light_terms, 1, light_terms_f.data());
   gl.Uniform1i(u_emissive, 0);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);

@@ -141,8 +141,10 @@ TEST_F(RendererTest, NoPresetGivesABlankFrame) {
   for (std::string_view name : CameraPresetNames()) {
     renderer_->Render(scene, FitCamera(*ParseCameraPreset(name), scene, aspect), &image);
     EXPECT_GT(LuminanceVariance(image), kMinVariance) << name;
-    EXPECT_GT(ColumnCentroid(image, IsStronglyRed).count, kWidth * kHeight / 200) << name;
-    EXPECT_GT(ColumnCentroid(image, IsStronglyBlue).count, kWidth * kHeight / 200) << name;
+    // The overhead view holds the whole ring: the robots are small in it.
+    const int min_pixels = kWidth * kHeight / (name == "overhead" ? 800 : 200);
+    EXPECT_GT(ColumnCentroid(image, IsStronglyRed).count, min_pixels) << name;
+    EXPECT_GT(ColumnCentroid(image, IsStronglyBlue).count, min_pixels) << name;
   }
 }
 

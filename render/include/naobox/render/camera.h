@@ -14,9 +14,10 @@ namespace naobox::render {
 enum class CameraPreset {
   kSide,      // from -y looking +y, slightly raised: x to the right, red on the left
   kFront,     // from beyond blue (+x) looking back at red's front, raised, yawed off the axis
-  kOverhead,  // straight down, x to the right, y up in the image
+  kOverhead,  // straight down on the whole ring (mat and posts), x to the right, y up in the image
   kAttacker,  // behind and above red's right shoulder, looking at blue
   kOrbit,     // circles the fighters at a fixed rate of simulated time (deterministic)
+  kStrike,    // close on Scene::focus (a strike's fist and its target), from the striking hand's side
 };
 
 // A pinhole camera in the world frame.
@@ -32,7 +33,7 @@ struct CameraView {
 // Orbit rate: one turn every 24 s of simulated time, slow enough to read a fight.
 inline constexpr double kOrbitRateRadPerS = 2.0 * 3.14159265358979323846 / 24.0;
 
-// "side", "front", "overhead", "attacker", "orbit", in that order.
+// "side", "front", "overhead", "attacker", "orbit", "strike", in that order.
 std::span<const std::string_view> CameraPresetNames();
 std::string_view CameraPresetName(CameraPreset preset);
 // The preset for a name from CameraPresetNames(); nullopt for anything else
@@ -40,8 +41,10 @@ std::string_view CameraPresetName(CameraPreset preset);
 std::optional<CameraPreset> ParseCameraPreset(std::string_view name);
 
 // Places the preset's camera so that the bounding box of scene.primitives
-// (the ring's mat when there are none) fills the frame with a margin.
-// aspect = width / height. Depends only on the scene, so it is deterministic.
+// (the ring's mat when there are none) fills the frame with a margin; the
+// overhead camera fits that box and the ring, the strike camera the box of
+// scene.focus (the primitives' without one). aspect = width / height.
+// Depends only on the scene, so it is deterministic.
 CameraView FitCamera(CameraPreset preset, const Scene& scene, double aspect);
 
 // View matrix (camera frame C: x right, y up, looking down -z) from world.

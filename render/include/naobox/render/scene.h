@@ -3,7 +3,9 @@
 // the robot model (MuJoCo's mjvScene plays the same role).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,37 @@ struct Ring {
   int rope_count = 3;
 };
 
+// The ring as the renderer draws it: the sizes above with the renderer's
+// bounds (a half side of at least 5 cm, a border of at most half of it, posts
+// at least 5 cm tall), and where the four corner posts stand.
+inline constexpr double kRingPostRadiusM = 0.025;
+inline double RingHalfSize(const Ring& ring) { return std::max(ring.half_size_m, 0.05); }
+inline double RingBorder(const Ring& ring) {
+  return std::clamp(ring.border_m, 0.0, 0.5 * RingHalfSize(ring));
+}
+inline double RingPostHeight(const Ring& ring) { return std::max(ring.post_height_m, 0.05); }
+// The posts' axes on the floor (on the border's corners), anticlockwise from -x -y.
+inline std::array<Eigen::Vector2d, 4> RingPostCorners(const Ring& ring) {
+  const double c = RingHalfSize(ring) - 0.5 * RingBorder(ring);
+  const Eigen::Vector2d& o = ring.center_W;
+  return {o + Eigen::Vector2d(-c, -c), o + Eigen::Vector2d(c, -c), o + Eigen::Vector2d(c, c),
+          o + Eigen::Vector2d(-c, c)};
+}
+
+// What the `strike` camera frames: the striking limb's tip and what it goes
+// for, seen from the side of the striking hand, perpendicular to the line
+// between the robots. scenarios/ fills it from the arena (the strike in
+// flight, else the last blow landed); the renderer only reads it.
+struct Focus {
+  // The region to keep in view (world, m): an axis-aligned box around the
+  // striking fist (or sole) and the opponent's head and torso.
+  Eigen::Vector3d min_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_W = Eigen::Vector3d::Zero();
+  // Unit and horizontal: from the line between the robots towards the
+  // camera, i.e. towards the striking hand's side of the attacker.
+  Eigen::Vector3d side_W = -Eigen::Vector3d::UnitY();
+};
+
 // What the renderer draws for one frame.
 struct Scene {
   double time_s = 0.0;  // simulated time, shown in the overlay
@@ -61,6 +94,9 @@ struct Scene {
   std::vector<std::string> overlay_lines;
   // Hook for the fight mode: drawn top-right when not empty ("R1  red 2 : 1 blue").
   std::string scoreboard;
+  // For the `strike` camera; without it that camera frames the whole scene
+  // from the side.
+  std::optional<Focus> focus;
 };
 
 }  // namespace naobox::render

@@ -12,6 +12,6 @@ const std::vector<std::string>& KickLimbNames();   // LLeg, RLeg
 const std::vector<std::string>& TargetNames();     // head, torso
 const std::vector<std::string>& PlannerNames();    // straight, potential_field
 const std::vector<std::string>& TimingNames();     // none, bezier
-const std::vector<std::string>& CameraNames();     // side, front, overhead, attacker, orbit
+const std::vector<std::string>& CameraNames();     // side, front, overhead, attacker, orbit, strike
 
 }  // namespace naobox::scenarios
