@@ -325,12 +325,24 @@ OutputFolder::OutputFolder(const fs::path& dir, const ClaimOptions& options) : d
     CheckForeign(c, options.force);
     staging_name_ = std::string(kStagingPrefix) + std::to_string(::getpid()) + "-" + RandomHex();
     staging_ = dir_ / staging_name_;
+    // What goes: all of naobox's earlier outputs, or only those to be
+    // written again when adding to a finished run (the rest stay its own).
+    std::vector<std::string> removed;
+    for (const std::string& name : c.owned) {
+      const auto& only = options.replace_only;
+      const bool leftover = IsStagingName(name) || name.starts_with(kMarkerTempPrefix);  // of a run cut short
+      if (only.empty() || leftover || std::find(only.begin(), only.end(), name) != only.end()) {
+        removed.push_back(name);
+      } else {
+        published_.push_back(name);
+      }
+    }
     // The marker names everything this run may leave, before any of it exists.
     std::vector<std::string> entries = OutputNames();
     entries.insert(entries.end(), c.owned.begin(), c.owned.end());
     entries.push_back(staging_name_);
     WriteMarker(entries);
-    RemoveOwned(dir_, c.owned);
+    RemoveOwned(dir_, removed);
     entries = OutputNames();
     entries.push_back(staging_name_);
     WriteMarker(entries);

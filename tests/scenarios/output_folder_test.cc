@@ -205,7 +205,7 @@ TEST_F(OutputFolderTest, ABusyFolderIsRefused) {
 TEST_F(OutputFolderTest, TooLittleSpaceIsRefusedBeforeTheFolderIsMade) {
   const fs::path out = dir_ / "huge";
   try {
-    OutputFolder folder(out, {false, std::uintmax_t{1} << 62});
+    OutputFolder folder(out, {false, std::uintmax_t{1} << 62, {}});
     FAIL() << "claimed with no space";
   } catch (const OutputFolderError& e) {
     EXPECT_NE(std::string(e.what()).find("free, and the run needs about"), std::string::npos)

@@ -53,6 +53,10 @@ class OutputFolderError : public std::runtime_error {
 struct ClaimOptions {
   bool force = false;               // write beside files naobox did not make
   std::uintmax_t needed_bytes = 0;  // the run's estimated output
+  // Adding to a finished run's folder (naobox plot): of naobox's earlier
+  // outputs only these are removed (to be written again); the rest stay, and
+  // stay listed in the marker. Empty: a new run, which removes them all.
+  std::vector<std::string> replace_only;
 };
 
 // An output folder held by one run from construction to destruction.
@@ -76,6 +80,8 @@ class OutputFolder {
   const std::filesystem::path& dir() const { return dir_; }
   // Where this run writes `name` ("timeseries.csv", "frames") until published.
   std::filesystem::path Staged(std::string_view name) const;
+  // The folder those are in (for a writer that names its own files).
+  const std::filesystem::path& staging_dir() const { return staging_; }
   // Moves the staged `name`, when it exists, to `final_name` in the folder
   // (one rename: whole or not at all). Throws std::runtime_error on failure.
   void Publish(std::string_view name, std::string_view final_name);
