@@ -79,6 +79,8 @@ foreach(module input robots planner arena render scenarios)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The browser replay's page script (replay/: three.js from npm, bundled with esbuild).
+add_subdirectory(replay)
 
 # The CMake package: find_package(naobox) gives the targets above as
 # naobox::<module>, and the naobox executable as naobox::naobox (docs/library.md).

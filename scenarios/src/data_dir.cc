@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "naobox/scenarios/scenario.h"
+#include "replay.h"
 
 #if !defined(NAOBOX_BIN_TO_DATA_DIR) || !defined(NAOBOX_INSTALL_DATA_DIR) || \
     !defined(NAOBOX_BUILD_DIR) || !defined(NAOBOX_SOURCE_DIR)
@@ -73,6 +74,17 @@ std::filesystem::path ProjectDir() {
   if (HoldsData(installed)) return installed;
   // Not found: name the install prefix's folder, so that "not found" messages say where it belongs.
   return installed;
+}
+
+std::optional<std::filesystem::path> ReplayBundlePath() {
+  std::error_code ec;
+  const fs::path installed = ProjectDir() / "replay" / "replay.js";
+  if (fs::is_regular_file(installed, ec)) return installed;
+  const fs::path built = fs::path(NAOBOX_BUILD_DIR) / "replay" / "replay.js";
+  for (const fs::path& file : ThisCode()) {
+    if (IsInside(file, NAOBOX_BUILD_DIR) && fs::is_regular_file(built, ec)) return built;
+  }
+  return std::nullopt;
 }
 
 }  // namespace naobox::scenarios

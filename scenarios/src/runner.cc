@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "naobox/input/diagnostic.h"
+#include "naobox/input/input_file.h"
 #include "naobox/input/utf8.h"
 #include "naobox/render/camera.h"
 #include "naobox/render/png_writer.h"
@@ -23,6 +24,8 @@
 #include "naobox/scenarios/names.h"
 #include "naobox/scenarios/output_folder.h"
 #include "naobox/scenarios/simulation.h"
+#include "plots.h"
+#include "replay.h"
 #include "scene_builder.h"
 #include "timeseries.h"
 
@@ -33,6 +36,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// The built replay script is about 0.6 MB; far more is not that file.
+constexpr std::uintmax_t kMaxReplayBundleBytes = 16u << 20;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -158,7 +164,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   std::unique_ptr<OutputFolder> folder;
   try {
     folder = std::make_unique<OutputFolder>(
-        result.out_dir, ClaimOptions{options.force, EstimateOutput(scenario, out).bytes});
+        result.out_dir, ClaimOptions{options.force, EstimateOutput(scenario, out).bytes, {}});
   } catch (const OutputFolderError& e) {
     return bad_input(
         "naobox run: error: --out: " +
@@ -180,6 +186,25 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
     }
   } catch (const std::exception& e) {
     failure = std::string("renderer: ") + e.what();
+  }
+
+  // The replay needs its bundle, built with Node.js: without it the run
+  // goes on and says so.
+  std::unique_ptr<ReplayRecorder> replay;
+  std::string replay_bundle;
+  if (options.replay && failure.empty()) {
+    if (const auto bundle = ReplayBundlePath()) {
+      try {
+        replay_bundle = input::ReadInputFile(*bundle, kMaxReplayBundleBytes, "replay bundle");
+      } catch (const input::InputFileError& e) {
+        failure = e.what();
+      }
+      replay = std::make_unique<ReplayRecorder>(sim->arena(), *render::ParseCameraPreset(out.camera),
+                                                static_cast<double>(out.width) / out.height, scenario.name);
+    } else if (!options.quiet) {
+      log << "naobox: no replay.html: the replay page was not built (it needs Node.js and npm when "
+             "naobox is built; scripts/setup installs them)\n";
+    }
   }
 
   std::unique_ptr<Timeseries> timeseries;
@@ -216,6 +241,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       }
       const arena::Arena& a = sim->arena();
       if (timeseries) timeseries->Row(a);
+      if (replay) replay->Step(a);
       // Frame k shows the state at t = k / fps.
       while (result.frames < total_frames &&
              a.time_s() + half_step >= static_cast<double>(result.frames + 1) / out.fps) {
@@ -253,19 +279,36 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
     return out.frames ? "frames" + std::string(failure.empty() ? "" : ".partial") : "";
   };
   bool report_staged = false;
+  std::string report;
   for (int attempt = 0; attempt < 2 && !report_staged; ++attempt) {
     try {
-      folder->Stage("report.json", sim->ReportJson(failure, result.frames, frames_dir_name()));
+      report = sim->ReportJson(failure, result.frames, frames_dir_name());
+      folder->Stage("report.json", report);
       report_staged = true;
     } catch (const std::exception& e) {
       if (!failure.empty()) break;  // a failed report could not be written either
       failure = e.what();
     }
   }
+  // Only a complete run has a replay (a failed one has its partial outputs).
+  if (replay && failure.empty()) {
+    try {
+      folder->Stage("replay.html", replay->Html(sim->arena(), report, replay_bundle));
+    } catch (const std::exception& e) {
+      // The report staged above says the run went well: it is written again.
+      failure = std::string("replay.html: ") + e.what();
+      try {
+        folder->Stage("report.json", sim->ReportJson(failure, result.frames, frames_dir_name()));
+      } catch (const std::exception&) {
+        report_staged = false;
+      }
+    }
+  }
   const std::string suffix = failure.empty() ? "" : ".partial";
   try {
     if (out.frames) folder->Publish("frames", frames_dir_name());
     folder->Publish("timeseries.csv", "timeseries.csv" + suffix);
+    if (replay && failure.empty()) folder->Publish("replay.html", "replay.html");
     if (report_staged) folder->Publish("report.json", "report.json");
   } catch (const std::exception& e) {
     if (failure.empty()) failure = std::string("after the run: ") + e.what();
@@ -296,6 +339,27 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       return video_failed(e.what());
     }
     if (!options.quiet) log << "naobox: wrote " << (result.out_dir / "fight.mp4").string() << "\n";
+  }
+
+  if (options.plots) {
+    // From the published report, timeseries and frames, into the staging
+    // folder, then into place. A plot that fails fails the run (exit 1) with
+    // the fight's own outputs complete; no matplotlib only skips them.
+    const PlotOutcome plots = MakePlots(result.out_dir, folder->staging_dir());
+    if (plots.status == PlotOutcome::Status::kFailed) {
+      result.exit_code = 1;
+      result.error = plots.message + " (the report and the frames are complete)";
+      return result;
+    }
+    try {
+      folder->Publish("plots", "plots");
+      folder->Publish("contact_sheet.png", "contact_sheet.png");
+    } catch (const std::exception& e) {
+      result.exit_code = 1;
+      result.error = std::string("plots: ") + e.what();
+      return result;
+    }
+    if (!options.quiet) log << "naobox: " << plots.message << "\n";
   }
 
   if (options.profile) {
