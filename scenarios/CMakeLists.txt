@@ -3,7 +3,7 @@
 naobox_module(scenarios
   SOURCES src/model_command.cc src/scenario.cc src/names.cc src/simulation.cc src/strikes.cc src/runner.cc
           src/scene_builder.cc src/timeseries.cc src/run_commands.cc src/table_command.cc src/output_folder.cc
-          src/command_line.cc src/data_dir.cc
+          src/command_line.cc src/data_dir.cc src/replay.cc src/plots.cc
   PUBLIC_DEPS naobox::input naobox::robots naobox::planner naobox::arena
   PRIVATE_DEPS naobox::render yaml-cpp nlohmann_json::nlohmann_json
                CLI11::CLI11)
@@ -29,4 +29,9 @@ install(TARGETS naobox EXPORT naoboxTargets RUNTIME DESTINATION ${CMAKE_INSTALL_
 file(GLOB _bundled_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 install(FILES ${_bundled_scenarios} DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios)
 install(DIRECTORY table1 DESTINATION ${NAOBOX_INSTALL_DATADIR}/scenarios FILES_MATCHING PATTERN "*.yaml")
+# Bash completion, where bash-completion loads it from the first time naobox is completed.
+install(FILES completion/naobox.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME naobox)
+# plot.py, which MakePlots (src/plots.cc) finds under the data folder: here, not in
+# python/, so that a build without the Python module (the asan preset) installs it too.
+install(FILES ${NAOBOX_SOURCE_DIR}/python/naobox/plot.py DESTINATION ${NAOBOX_INSTALL_DATADIR}/python/naobox)
 target_link_libraries(naobox_scenarios PRIVATE ${CMAKE_DL_LIBS})  # dladdr, in src/data_dir.cc

@@ -259,6 +259,7 @@ const char* ActionKind(const scenarios::Action& a) {
     case scenarios::Action::Kind::kPunch: return "punch";
     case scenarios::Action::Kind::kStepStrike: return "step_strike";
     case scenarios::Action::Kind::kKick: return "kick";
+    case scenarios::Action::Kind::kStep: return "step";
   }
   return "?";
 }

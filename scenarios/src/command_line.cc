@@ -9,6 +9,7 @@
 #include "naobox/scenarios/commands.h"
 #include "naobox/scenarios/names.h"
 #include "naobox/scenarios/runner.h"
+#include "naobox/scenarios/scenario.h"
 
 namespace naobox::scenarios {
 namespace {
@@ -16,9 +17,38 @@ namespace {
 // CLI11 quotes the arguments it rejects; they are cut to keep the message short.
 constexpr size_t kMaxMessageBytes = 300;
 
+constexpr const char* kSetHelp =
+    "set a scenario field before it is checked, e.g. physics.step_s=0.0005, output.frames=false, "
+    "actions.0.at_s=0.3; the value is YAML (repeatable; docs/scenarios.md)";
+constexpr const char* kSeedHelp =
+    "the scenario's seed, from which start_jitter draws the start (an integer in [0, 2^32); default: the "
+    "scenario's, 1)";
+
 constexpr const char* kDescription =
     "naobox: two Nao H25 robots boxing in a Bullet physics world.\n"
     "Exit status: 0 success, 1 run failure (e.g. a physics blow-up), 2 bad input, 3 internal error.";
+
+// `naobox names KIND [COMMAND]`, one name a line: the commands, a command's
+// options (those that take a value end in '=', as git's completion helper
+// prints them), or the cameras.
+int PrintNames(const CLI::App& app, const std::vector<std::string>& commands, const std::string& kind,
+               const std::string& command, std::ostream& out, std::ostream& err) {
+  if (kind == "cameras" || kind == "commands") {
+    for (const std::string& name : kind == "cameras" ? CameraNames() : commands) out << name << "\n";
+    return kExitOk;
+  }
+  if (std::find(commands.begin(), commands.end(), command) == commands.end()) {
+    err << "naobox names: error: options: unknown command '" << input::Printable(command, kMaxMessageBytes)
+        << "' (commands: " << input::JoinNames(commands) << ")\n";
+    return kExitBadInput;
+  }
+  for (const CLI::Option* option : app.get_subcommand(command)->get_options()) {
+    const char* value = option->get_items_expected_max() > 0 ? "=" : "";
+    for (const std::string& name : option->get_snames()) out << "-" << name << value << "\n";
+    for (const std::string& name : option->get_lnames()) out << "--" << name << value << "\n";
+  }
+  return kExitOk;
+}
 
 }  // namespace
 
@@ -31,6 +61,7 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
       "Examples:\n"
       "  naobox run scenarios/default.yaml             # frames and report into out/default/\n"
       "  naobox run scenarios/stand.yaml --no-frames   # physics only\n"
+      "  naobox run scenarios/guard.yaml --set duration_s=2.5 --set robots.distance_m=0.28\n"
       "  naobox validate scenarios/table1/straight.yaml\n"
       "  naobox table                                  # the report's Table I, measured\n"
       "  naobox model robots/nao/nao.urdf --json\n"
@@ -53,6 +84,9 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
                          "Run a scenario headless: writes DIR/report.json, DIR/timeseries.csv and "
                          "DIR/frames/frame_000001.png ... (DIR defaults to out/<scenario name>).");
   run->add_option("SCENARIO", run_options.scenario_path, "scenario YAML file")->required();
+  std::string run_seed;
+  run->add_option("--set", run_options.sets, kSetHelp)->type_name("PATH=VALUE")->allow_extra_args(false);
+  CLI::Option* run_seed_option = run->add_option("--seed", run_seed, kSeedHelp)->type_name("N");
   run->add_option("--out", run_options.out_dir,
                   "output folder (default out/<scenario name>): new, empty, or one naobox wrote");
   run->add_flag("--force", run_options.force,
@@ -78,7 +112,9 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
       "Examples:\n"
       "  naobox run scenarios/default.yaml\n"
       "  naobox run scenarios/stand.yaml --no-frames --out /tmp/stand\n"
-      "  naobox run scenarios/default.yaml --camera orbit --size 1280x720 --video");
+      "  naobox run scenarios/default.yaml --camera orbit --size 1280x720 --video\n"
+      "  naobox run scenarios/guard.yaml --set physics.step_s=0.0005 --set output.frames=false\n"
+      "  naobox run scenarios/default.yaml --seed 7 --set start_jitter.distance_m=0.01 --no-frames");
 
   ValidateCommandOptions validate_options;
   CLI::App* validate = app.add_subcommand(
@@ -87,8 +123,14 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
       "without running them.");
   validate->add_option("SCENARIO", validate_options.scenario_paths, "scenario YAML files")->required();
   validate->add_flag("-q,--quiet", validate_options.quiet, "print nothing but errors");
+  std::string validate_seed;
+  validate->add_option("--set", validate_options.sets, std::string(kSetHelp) + "; applied to each file")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
+  CLI::Option* validate_seed_option = validate->add_option("--seed", validate_seed, kSeedHelp)->type_name("N");
   validate->footer(
-      "Examples:\n  naobox validate my_fight.yaml && naobox run my_fight.yaml\n  naobox validate scenarios/*.yaml");
+      "Examples:\n  naobox validate my_fight.yaml && naobox run my_fight.yaml\n  naobox validate scenarios/*.yaml\n"
+      "  naobox validate my_fight.yaml --set robots.distance_m=0.26");
 
   TableCommandOptions table_options;
   CLI::App* table = app.add_subcommand(
@@ -102,21 +144,38 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   table->add_flag("-q,--quiet", table_options.quiet, "no progress lines on stderr");
   table->footer("Example:\n  naobox table\n  naobox table --json > table1.json");
 
+  PlotCommandOptions plot_options;
+  CLI::App* plot = app.add_subcommand(
+      "plot", "Plot a finished run with matplotlib: RUN_DIR/plots/strike_01.png ..., RUN_DIR/plots/fight.png "
+              "and RUN_DIR/contact_sheet.png (docs/plots.md).");
+  plot->add_option("RUN_DIR", plot_options.run_dir, "a naobox run's output folder")->required();
+  plot->footer("Example:\n  naobox run scenarios/default.yaml --out /tmp/d --no-plots && naobox plot /tmp/d");
+
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "Show the help of a command (naobox help run).");
-  help->add_option("COMMAND", help_topic, "model, run, validate or table");
+  help->add_option("COMMAND", help_topic, "model, run, validate, table or plot");
+
+  // For the shell's completion (scenarios/completion/naobox.bash): what it
+  // offers, from the program itself, so that the two cannot fall out of
+  // step. Hidden.
+  std::string names_kind, names_command;
+  CLI::App* names = app.add_subcommand("names", "")->group("");
+  names->add_option("KIND", names_kind, "commands, options or cameras")
+      ->required()
+      ->check(CLI::IsMember({"commands", "options", "cameras"}));
+  names->add_option("COMMAND", names_command, "whose options");
 
   // An unknown command: name the close one, rather than CLI11's "A subcommand is required".
   std::vector<std::string> commands;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    commands.push_back(sub->get_name());
+    if (!sub->get_group().empty()) commands.push_back(sub->get_name());
   }
   auto unknown_command = [&](const std::string& name) {
     err << "naobox: error: unknown command '" << input::Printable(name, kMaxMessageBytes) << "'"
         << input::DidYouMean(name, commands) << " (commands: " << input::JoinNames(commands) << ")\n";
     return kExitBadInput;
   };
-  if (argc > 1 && argv[1][0] != '-' &&
+  if (argc > 1 && argv[1][0] != '-' && argv[1] != names->get_name() &&
       std::find(commands.begin(), commands.end(), std::string(argv[1])) == commands.end()) {
     return unknown_command(argv[1]);
   }
@@ -145,15 +204,27 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
     out << app.get_subcommand(help_topic)->help("naobox");
     return kExitOk;
   }
+  if (names->parsed()) return PrintNames(app, commands, names_kind, names_command, out, err);
   if (fps_option->count() > 0) run_options.fps = fps;
+  if (run_seed_option->count() > 0) run_options.seed = run_seed;
+  if (validate_seed_option->count() > 0) validate_options.seed = validate_seed;
   run_options.stop_signal = context.stop_signal;
   run_options.progress = context.progress;
 
   if (!context.execute) {
+    std::vector<ScenarioOverride> overrides;
+    std::string error;
+    if (validate->parsed() &&
+        !ToOverrides("validate", validate_options.sets, validate_options.seed, &overrides, &error)) {
+      err << error << "\n";
+      return kExitBadInput;
+    }
     if (!run->parsed()) return kExitOk;
     RunOptions checked;
-    std::string error;
-    if (ToRunOptions(run_options, &checked, &error)) return kExitOk;
+    if (ToOverrides("run", run_options.sets, run_options.seed, &overrides, &error) &&
+        ToRunOptions(run_options, &checked, &error)) {
+      return kExitOk;
+    }
     err << error << "\n";
     return kExitBadInput;
   }
@@ -164,6 +235,7 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
     if (run->parsed()) return RunRunCommand(run_options, out, err);
     if (validate->parsed()) return RunValidateCommand(validate_options, out, err);
     if (table->parsed()) return RunTableCommand(table_options, out, err);
+    if (plot->parsed()) return RunPlotCommand(plot_options, out, err);
   } catch (const input::InputError& e) {
     err << e.what() << "\n";
     return kExitBadInput;

@@ -13,11 +13,12 @@
 namespace naobox::scenarios {
 namespace {
 
-// Loads and fully checks a scenario, including what only the arena can tell
-// (overlapping start poses). Prints the error and returns false on bad input.
-bool Load(const std::string& path, Scenario* scenario, std::ostream& err) {
+// Loads a scenario with the command line's overrides (--set, --seed) and
+// checks it as the reader does. Prints the error and returns false on bad input.
+bool Load(const std::string& path, const std::vector<ScenarioOverride>& overrides, Scenario* scenario,
+          std::ostream& err) {
   try {
-    *scenario = LoadScenario(path);
+    *scenario = LoadScenarioWithOverrides(path, overrides);
     return true;
   } catch (const input::InputError& e) {  // a scenario's, a URDF's or an input file's
     err << e.what() << "\n";
@@ -40,6 +41,23 @@ std::string InternalErrorMessage(const std::exception& e) {
       std::string("naobox: internal error (a bug in naobox; please report it with the input that caused it): ") +
           e.what(),
       std::string::npos);
+}
+
+bool ToOverrides(const std::string& command, const std::vector<std::string>& sets,
+                 const std::optional<std::string>& seed, std::vector<ScenarioOverride>* overrides,
+                 std::string* error) {
+  overrides->clear();
+  for (const std::string& text : sets) {
+    ScenarioOverride o;
+    if (std::string why; !ParseOverride(text, &o, &why)) {
+      *error = "naobox " + command + ": error: --set: " + why;
+      return false;
+    }
+    overrides->push_back(std::move(o));
+  }
+  // --seed N is --set seed=N, last so that it wins, and named as given.
+  if (seed) overrides->push_back({"--seed " + input::Printable(*seed), {"seed"}, *seed});
+  return true;
 }
 
 bool ToRunOptions(const RunCommandOptions& options, RunOptions* run, std::string* error) {
@@ -77,8 +95,13 @@ int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
     err << error << "\n";
     return kExitBadInput;
   }
+  std::vector<ScenarioOverride> overrides;
+  if (std::string error; !ToOverrides("run", options.sets, options.seed, &overrides, &error)) {
+    err << error << "\n";
+    return kExitBadInput;
+  }
   Scenario scenario;
-  if (!Load(options.scenario_path, &scenario, err)) return kExitBadInput;
+  if (!Load(options.scenario_path, overrides, &scenario, err)) return kExitBadInput;
   (void)out;  // results go to files; messages and progress to stderr
   const RunResult result = RunScenario(scenario, run, err);
   if (result.exit_code == kExitBadInput) err << result.error << "\n";
@@ -87,10 +110,15 @@ int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
 }
 
 int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out, std::ostream& err) {
+  std::vector<ScenarioOverride> overrides;
+  if (std::string error; !ToOverrides("validate", options.sets, options.seed, &overrides, &error)) {
+    err << error << "\n";
+    return kExitBadInput;
+  }
   int status = kExitOk;
   for (const std::string& path : options.scenario_paths) {
     Scenario scenario;
-    if (!Load(path, &scenario, err)) {
+    if (!Load(path, overrides, &scenario, err)) {
       status = kExitBadInput;
       continue;
     }

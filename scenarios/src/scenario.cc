@@ -54,15 +54,26 @@ class Reader {
   input::Location At(int line, int column) const {
     return line >= 0 ? input::Location{file_, line + 1, column + 1} : input::Location{file_, 0, 0};
   }
-  void Record(const std::string& field, const YAML::Node& node) const {
-    (*locations_)[field] = At(node.Mark().line, node.Mark().column);
+  // Where `node` was set: the option that put it into the document (its
+  // marks are the option's text's, or none), else its line in the file.
+  input::Location At(const YAML::Node& node) const {
+    if (!overridden_.empty() && node.IsDefined()) {
+      // The latest first: a later override replaces what an earlier one set.
+      for (auto it = overridden_.rbegin(); it != overridden_.rend(); ++it) {
+        if (it->first.is(node)) return input::Location{it->second, 0, 0};
+      }
+    }
+    return At(node.Mark().line, node.Mark().column);
   }
+  // `node` came from the command line's `option` (ScenarioOverride).
+  void AddOverridden(const YAML::Node& node, const std::string& option) { overridden_.emplace_back(node, option); }
+  void Record(const std::string& field, const YAML::Node& node) const { (*locations_)[field] = At(node); }
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& field,
                          const std::string& what) const {
     FailAt(mark.line, mark.column, field, what);
   }
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& field, const std::string& what) const {
-    Fail(node.Mark(), field, what);
+    throw ScenarioError(At(node), field, what);
   }
 
   // A mapping whose keys are all in `allowed` (each at most once).
@@ -182,6 +193,7 @@ class Reader {
  private:
   std::string file_;
   std::map<std::string, input::Location>* locations_;
+  std::vector<std::pair<YAML::Node, std::string>> overridden_;  // node, option
 };
 
 std::filesystem::path ResolveUrdf(const Reader& reader, const YAML::Node& node,
@@ -276,20 +288,20 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
   if (node["retract"]) request->retract = r.Bool(node["retract"], field + ".retract");
 }
 
-// What an action does (pose, joints_deg, punch, step_strike, kick), into `a`.
+// What an action does (pose, joints_deg, punch, step_strike, kick, step), into `a`.
 void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& field,
                     const robots::RobotModel& model, Action* a) {
   int kinds = 0;
-  for (const char* k : {"pose", "punch", "step_strike", "kick"}) kinds += an[k] ? 1 : 0;
+  for (const char* k : {"pose", "punch", "step_strike", "kick", "step"}) kinds += an[k] ? 1 : 0;
   if (an["joints_deg"] && !an["pose"] && kinds == 0) kinds = 1;
   if (an["joints_offset_deg"] && !an["pose"] && kinds == 0) {
     r.Fail(an["joints_offset_deg"], field + ".joints_offset_deg", "needs a pose to be offset from (pose: guard, ...)");
   }
   if (kinds != 1) {
-    r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick");
+    r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick, step");
   }
   for (const char* key : {"joints_deg", "joints_offset_deg"}) {
-    if (an[key] && (an["punch"] || an["step_strike"] || an["kick"])) {
+    if (an[key] && (an["punch"] || an["step_strike"] || an["kick"] || an["step"])) {
       r.Fail(an[key], field + "." + key, "goes with a pose action only");
     }
   }
@@ -339,25 +351,211 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
       kick.kick.fast_end = timing != planner::Timing::kNone;
     }
     if (kick_node["retract"]) kick.retract = r.Bool(kick_node["retract"], pf + ".retract");
+  } else if (const YAML::Node step_node = an["step"]) {
+    a->kind = Action::Kind::kStep;
+    const std::string pf = field + ".step";
+    r.RequireMap(step_node, pf, {"foot", "forward_m"});
+    planner::StepDef& step = a->step.step;
+    if (step_node["foot"]) {
+      step.stepping = r.Choice(step_node["foot"], pf + ".foot", "foot", {"left", "right"}) == "left"
+                          ? planner::Side::kLeft
+                          : planner::Side::kRight;
+    }
+    if (step_node["forward_m"]) step.step_m = r.Number(step_node["forward_m"], pf + ".forward_m", StepAction::kForwardRange);
   }
 }
 
+// start_jitter: the ranges, and a start distance the arena takes whatever the seed draws.
+StartJitter ReadStartJitter(const Reader& r, const YAML::Node& node, double distance_m) {
+  r.RequireMap(node, "start_jitter", {"distance_m", "joints_deg"});
+  StartJitter jitter;
+  if (node["distance_m"]) {
+    jitter.distance_m = r.Number(node["distance_m"], "start_jitter.distance_m", StartJitter::kDistanceRange);
+  }
+  if (node["joints_deg"]) {
+    jitter.joints_deg = r.Number(node["joints_deg"], "start_jitter.joints_deg", StartJitter::kJointsRange);
+  }
+  const input::Range& range = arena::ArenaDef::kDistanceRange;
+  if (distance_m - jitter.distance_m < range.lo || distance_m + jitter.distance_m > range.hi) {
+    r.Fail(node["distance_m"] ? node["distance_m"] : node, "start_jitter.distance_m",
+           "robots.distance_m +- start_jitter.distance_m (" + input::FormatNumber(distance_m) + " +- " +
+               input::FormatNumber(jitter.distance_m) + " m) must stay in [" + input::FormatNumber(range.lo) +
+               ", " + input::FormatNumber(range.hi) + "] m, whatever the seed draws");
+  }
+  return jitter;
+}
+
+// A list index in an override's path: digits only, short enough to convert.
+bool ParseIndex(const std::string& key, std::size_t* index) {
+  constexpr std::size_t kMaxDigits = 9;
+  if (key.empty() || key.size() > kMaxDigits) return false;
+  if (!std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+  *index = std::stoul(key);
+  return true;
+}
+
+// Every node of the tree under `node`, keys too, as the option's.
+void AddOverriddenTree(Reader* r, const YAML::Node& node, const std::string& option) {
+  r->AddOverridden(node, option);
+  if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      r->AddOverridden(it->first, option);
+      AddOverriddenTree(r, it->second, option);
+    }
+  } else if (node.IsSequence()) {
+    for (auto it = node.begin(); it != node.end(); ++it) AddOverriddenTree(r, *it, option);
+  }
+}
+
+// The key node of `key` in `map`, which holds it.
+YAML::Node KeyNode(const YAML::Node& map, const std::string& key) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->first;
+  }
+  return YAML::Node();
+}
+
+// One override into the document: its path walked from the top (mappings by
+// key, lists by index), the missing mapping keys added, its value put at the
+// end. The nodes it adds are recorded as the option's, so that the reader
+// places their errors at the option.
+void ApplyOverride(Reader* r, const YAML::Node& root, const ScenarioOverride& o) {
+  const input::Location where{o.option, 0, 0};
+  std::string field;  // the path walked so far, as the reader names fields: "actions[0].at_s"
+  std::string whole;
+  for (const std::string& key : o.path) {
+    std::size_t index = 0;
+    whole += ParseIndex(key, &index) ? "[" + key + "]" : (whole.empty() ? key : "." + key);
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(where, whole, "YAML syntax: " + e.msg);
+  }
+  // Handles are moved with reset(): assigning one YAML::Node to another
+  // would overwrite the node it refers to.
+  YAML::Node node;
+  node.reset(root);
+  for (std::size_t i = 0; i < o.path.size(); ++i) {
+    const std::string& key = o.path[i];
+    const bool last = i + 1 == o.path.size();
+    YAML::Node next;
+    if (node.IsSequence()) {
+      std::size_t index = 0;
+      if (!ParseIndex(key, &index)) {
+        throw ScenarioError(where, field.empty() ? key : field,
+                            "is a list: expected an index (0, 1, ...), got '" + input::Printable(key) + "'");
+      }
+      const std::string list = field;
+      field += "[" + key + "]";
+      if (index >= node.size()) {
+        throw ScenarioError(where, field,
+                            "past the end of " + list + ", which has " + std::to_string(node.size()) +
+                                (node.size() == 1 ? " entry" : " entries") +
+                                " (to add one, set the whole list: --set '" + list + "=[...]')");
+      }
+      if (last) node[index] = value;
+      next.reset(node[index]);
+    } else if (node.IsMap() || node.IsNull()) {  // a key with no value becomes a mapping
+      field = field.empty() ? key : field + "." + key;
+      const bool added = !static_cast<const YAML::Node&>(node)[key].IsDefined();
+      if (last) {
+        node[key] = value;
+      } else if (added) {
+        node[key] = YAML::Node(YAML::NodeType::Map);
+      }
+      next.reset(node[key]);
+      if (added) r->AddOverridden(KeyNode(node, key), o.option);
+      if (added && !last) r->AddOverridden(next, o.option);
+    } else {
+      throw ScenarioError(where, field,
+                          "holds a value, not a mapping or list: " + whole + " cannot be set in it");
+    }
+    if (last) AddOverriddenTree(r, next, o.option);
+    node.reset(next);
+  }
+}
+
+// "a.b[2].c" into {"a", "b", "2", "c"}: each part between dots a key, not
+// empty, then any number of "[index]". False when it is not of that form.
+bool SplitOverridePath(const std::string& path, std::vector<std::string>* keys) {
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::size_t bracket = part.find('[');
+    const std::string key = part.substr(0, bracket);
+    if (key.empty() || key.find(']') != std::string::npos) return false;
+    keys->push_back(key);
+    for (std::size_t i = bracket; i != std::string::npos && i < part.size();) {
+      const std::size_t close = part.find(']', i);
+      std::size_t index = 0;
+      if (part[i] != '[' || close == std::string::npos || !ParseIndex(part.substr(i + 1, close - i - 1), &index)) {
+        return false;
+      }
+      keys->push_back(part.substr(i + 1, close - i - 1));
+      i = close + 1;
+    }
+    if (dot == std::string::npos) return true;
+    start = dot + 1;
+  }
+}
+
+// The reader, with the overrides put into the document first.
+Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file,
+                      const std::vector<ScenarioOverride>& overrides);
+
 }  // namespace
 
-Scenario LoadScenario(const std::filesystem::path& file) {
+bool ParseOverride(const std::string& text, ScenarioOverride* out, std::string* why) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    *why = "expected PATH=VALUE (e.g. --set physics.step_s=0.0005), got '" + input::Printable(text) + "'";
+    return false;
+  }
+  ScenarioOverride o;
+  o.option = "--set " + input::Printable(text);
+  o.value = text.substr(equals + 1);
+  if (!SplitOverridePath(text.substr(0, equals), &o.path)) {
+    *why = "PATH '" + input::Printable(text.substr(0, equals)) +
+           "' must be keys joined by '.', a list's index as a key or in brackets "
+           "(physics.step_s, actions.0.at_s, actions[0].at_s)";
+    return false;
+  }
+  *out = std::move(o);
+  return true;
+}
+
+Scenario LoadScenarioWithOverrides(const std::filesystem::path& file,
+                                   const std::vector<ScenarioOverride>& overrides) {
   std::string text;
   try {
     text = input::ReadInputFile(file, kMaxScenarioBytes, "scenario file");
   } catch (const input::InputFileError& e) {
     throw ScenarioError(e);
   }
-  return ParseScenario(text, file);
+  return ReadScenario(text, file, overrides);
 }
 
+Scenario ParseScenarioWithOverrides(const std::string& yaml, const std::filesystem::path& file,
+                                    const std::vector<ScenarioOverride>& overrides) {
+  return ReadScenario(yaml, file, overrides);
+}
+
+Scenario LoadScenario(const std::filesystem::path& file) { return LoadScenarioWithOverrides(file, {}); }
+
 Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& file) {
+  return ReadScenario(yaml, file, {});
+}
+
+namespace {
+
+Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file,
+                      const std::vector<ScenarioOverride>& overrides) {
   Scenario s;
   s.file = file;
-  const Reader r(file.string(), &s.locations);
+  Reader r(file.string(), &s.locations);
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -369,8 +567,9 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
     r.FailAt(std::max(root.Mark().line, 0), std::max(root.Mark().column, 0), "",
              "a scenario is a mapping (name: ..., duration_s: ..., ...)");
   }
-  r.RequireMap(root, "", {"name", "description", "duration_s", "seed", "physics", "servo", "robots",
-                          "actions", "output"});
+  for (const ScenarioOverride& o : overrides) ApplyOverride(&r, root, o);
+  r.RequireMap(root, "", {"name", "description", "duration_s", "seed", "start_jitter", "physics", "servo",
+                          "robots", "actions", "output"});
   r.Record("", root);
   if (!root["name"]) r.Fail(root, "name", "required (it names the output folder)");
   s.name = r.String(root["name"], "name");
@@ -405,6 +604,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   if (const std::string why = WhyNotDuration(s.duration_s, s.physics.step_s); !why.empty()) {
     r.Fail(root["duration_s"] ? root["duration_s"] : root, "duration_s", why);
   }
+  if (const YAML::Node n = root["start_jitter"]) s.start_jitter = ReadStartJitter(r, n, s.distance_m);
 
   // Robots: models are loaded here so that joint names can be checked.
   for (int i = 0; i < 2; ++i) {
@@ -478,7 +678,7 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
       const YAML::Node an = n[i];
       const std::string field = "actions[" + std::to_string(i) + "]";
       r.Record(field, an);
-      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick"});
+      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step"});
       Action a;
       a.index = static_cast<int>(i);
       if (!an["at_s"]) r.Fail(an, field + ".at_s", "required: when the action starts, in s");
@@ -542,6 +742,8 @@ Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& fil
   return s;
 }
 
+}  // namespace
+
 std::string WhyNotDuration(double duration_s, double step_s) {
   if (std::string why = input::OutOfRange(duration_s, kDurationRange); !why.empty()) return why;
   if (std::llround(duration_s / step_s) < 1) {
@@ -560,7 +762,7 @@ Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std:
   } catch (const YAML::Exception& e) {
     r.Fail(e.mark, "", "YAML syntax: " + e.msg);
   }
-  r.RequireMap(node, "command", {"pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick"});
+  r.RequireMap(node, "command", {"pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step"});
   const RobotSpec& spec = scenario.robots[robot];
   const std::shared_ptr<const robots::RobotModel> model =
       spec.model ? spec.model : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(spec.urdf));

@@ -4,11 +4,15 @@
 #include <deque>
 #include <stdexcept>
 #include <numbers>
+#include <optional>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "naobox/robots/poses.h"
 #include "naobox/planner/punch.h"
+#include "naobox/planner/whole_body.h"
+#include "naobox/robots/trajectory.h"
 #include "strikes.h"
 
 namespace naobox::scenarios {
@@ -24,14 +28,91 @@ constexpr double kServoLimitSlack = 1.02;
 
 Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-Eigen::VectorXd StartPose(const robots::RobotModel& model, const RobotSpec& spec) {
+// What start_jitter drew from the seed: the distance's offset, then each
+// robot's offset per joint (a joint that mimics another follows it, and
+// draws nothing).
+struct StartDraws {
+  double distance_offset_m = 0.0;
+  std::vector<std::pair<int, double>> joint_offsets_deg[2];  // dof, degrees
+};
+
+// Uniform in [-1, 1), from the generator's top 53 bits: the same number from
+// every standard library (std::uniform_real_distribution's algorithm is not
+// specified), so that a seed names one start everywhere.
+double UniformSymmetric(std::mt19937_64& generator) {
+  return static_cast<double>(generator() >> 11) * 0x1.0p-52 - 1.0;
+}
+
+// In a fixed order (the distance, red's joints, blue's, each in dof order)
+// and always as many draws whatever the ranges, so that a seed's distance
+// does not change with joints_deg.
+StartDraws DrawStart(const StartJitter& jitter, long long seed,
+                     const std::vector<std::shared_ptr<const robots::RobotModel>>& models) {
+  std::mt19937_64 generator(static_cast<std::uint64_t>(seed));
+  StartDraws draws;
+  draws.distance_offset_m = jitter.distance_m * UniformSymmetric(generator);
+  for (size_t r = 0; r < 2; ++r) {
+    const robots::RobotModel& model = *models[r];
+    for (int d = 0; d < model.num_dofs(); ++d) {
+      if (model.dof_joint(d).mimic_dof >= 0) continue;
+      draws.joint_offsets_deg[r].emplace_back(d, jitter.joints_deg * UniformSymmetric(generator));
+    }
+  }
+  return draws;
+}
+
+// `jitter_deg` (null without start_jitter) is added after the pose and its
+// overrides; mimic joints and the limits apply to the sum.
+Eigen::VectorXd StartPose(const robots::RobotModel& model, const RobotSpec& spec,
+                          const std::vector<std::pair<int, double>>* jitter_deg) {
   Eigen::VectorXd q;
   robots::NamedPose(model, spec.pose, &q);
   for (const auto& [joint, deg] : spec.joints_deg) q[model.FindDof(joint)] = deg * kDegToRad;
   for (const auto& [joint, deg] : spec.joints_offset_deg) q[model.FindDof(joint)] += deg * kDegToRad;
+  if (jitter_deg) {
+    for (const auto& [dof, deg] : *jitter_deg) q[dof] += deg * kDegToRad;
+  }
   robots::ApplyMimic(model, &q);
   return robots::ClampToLimits(model, q);
 }
+
+// A bad start drawn by start_jitter: the message says which draw it was, so
+// that the seed can be changed or the ranges narrowed.
+input::InputError WithDraws(const input::InputError& e, const Scenario& scenario, double distance_m) {
+  if (!scenario.start_jitter || e.located()) return e;
+  return input::InputError(e.fields(), e.reason() + " (start_jitter from seed " + std::to_string(scenario.seed) +
+                                           " drew a start distance of " + input::FormatNumber(distance_m) +
+                                           " m; another seed or narrower start_jitter ranges may do)");
+}
+
+// report.json's start_jitter: the ranges and what was drawn.
+Json StartJitterJson(const StartJitter& jitter, const StartDraws& draws,
+                     const std::vector<std::shared_ptr<const robots::RobotModel>>& models) {
+  Json j;
+  j["distance_m"] = jitter.distance_m;
+  j["joints_deg"] = jitter.joints_deg;
+  j["distance_offset_m"] = draws.distance_offset_m;
+  Json joints;
+  for (size_t r = 0; r < 2; ++r) {
+    Json offsets = Json::object();
+    for (const auto& [dof, deg] : draws.joint_offsets_deg[r]) offsets[models[r]->dof_name(dof)] = deg;
+    joints[kRobotNames[r]] = offsets;
+  }
+  j["joint_offsets_deg"] = joints;
+  return j;
+}
+
+// A step action: its plan, and where the foot came to rest against where it
+// was planned to (measured kStepSettle_s after the plan ends).
+struct StepRecord {
+  const Action* action = nullptr;
+  std::string plan_status;
+  std::string note;
+  double t_end_s = 0.0;  // the plan's last tick
+  Eigen::Vector3d planned_W = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> landed_W;
+};
+constexpr double kStepSettle_s = 0.3;
 
 }  // namespace
 
@@ -42,8 +123,12 @@ struct Simulation::Impl {
   size_t next_action = 0;
   std::int64_t total_steps = 0;
   StrikeTracker strikes;
+  std::optional<StartDraws> start_draws;  // with start_jitter only
+  std::vector<StepRecord> steps;
 
   void Dispatch(const Action& action);
+  void StartStep(const Action& action);
+  void MeasureSteps();
   std::deque<Action> commanded;  // actions given while running (Command)
 };
 
@@ -79,6 +164,49 @@ void Simulation::Impl::Dispatch(const Action& action) {
     case Action::Kind::kKick:
       strikes.Start(action, arena.get());
       break;
+    case Action::Kind::kStep:
+      StartStep(action);
+      break;
+  }
+}
+
+void Simulation::Impl::StartStep(const Action& action) {
+  const int r = action.robot;
+  const robots::RobotModel& model = *models[static_cast<size_t>(r)];
+  const arena::RobotState& me = arena->state(r);
+  planner::StepDef def = action.step.step;
+  def.tick_s = arena->def().servo.tick_s;
+  def.max_step_deg = arena->def().servo.max_step_deg;
+  def.speed_limit_rad_s = arena->servo(r).limit_rad_s();
+  const planner::StepPlan plan = planner::PlanStep(model, me.X_WB, me.q, def);
+  StepRecord record;
+  record.action = &action;
+  record.plan_status = planner::StepStatusName(plan.status);
+  if (plan.status != planner::StepStatus::kOk) {
+    record.note = plan.message;
+    steps.push_back(std::move(record));
+    return;
+  }
+  // The legs only: the arms keep what they were doing.
+  std::vector<int> leg_dofs;
+  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
+  }
+  robots::JointTrajectory legs = robots::Select(plan.trajectory, leg_dofs);
+  legs.t_start_s = NextTick(arena->time_s(), def.tick_s);
+  record.t_end_s = legs.end_s();
+  record.planned_W = plan.X_WStepped.translation();
+  steps.push_back(std::move(record));
+  arena->CommandTrajectory(r, std::move(legs));
+}
+
+void Simulation::Impl::MeasureSteps() {
+  for (StepRecord& step : steps) {
+    if (step.landed_W || step.plan_status != "ok" || arena->time_s() < step.t_end_s + kStepSettle_s) continue;
+    const int r = step.action->robot;
+    const robots::RobotModel& model = *models[static_cast<size_t>(r)];
+    const int sole = model.limb(planner::LegOf(step.action->step.step.stepping)).tip_link;
+    step.landed_W = arena->state(r).kin.X_WL[static_cast<size_t>(sole)].translation();
   }
 }
 
@@ -97,23 +225,34 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
                   : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(scenario.robots[r].urdf));
     }
     m.models.push_back(model);
-    def.boxers[static_cast<size_t>(r)] = {model.get(), kRobotNames[r], StartPose(*model, scenario.robots[r])};
+  }
+  // Without start_jitter nothing is added, not even zeros: the start is the
+  // file's to the bit.
+  if (scenario.start_jitter) {
+    m.start_draws = DrawStart(*scenario.start_jitter, scenario.seed, m.models);
+    def.distance_m += m.start_draws->distance_offset_m;
+  }
+  for (size_t r = 0; r < 2; ++r) {
+    def.boxers[r] = {m.models[r].get(), kRobotNames[r],
+                     StartPose(*m.models[r], scenario.robots[r],
+                               m.start_draws ? &m.start_draws->joint_offsets_deg[r] : nullptr)};
   }
   // The arena knows fields, not files: its errors are placed in the scenario.
   try {
     m.arena = std::make_unique<arena::Arena>(def);
   } catch (const input::InputError& e) {
-    throw Locate(scenario, e);
+    throw Locate(scenario, WithDraws(e, scenario, def.distance_m));
   }
   // A punch that cannot be planned even from the start (a target out of
   // reach) is bad input, reported at the action before anything runs.
   for (const Action& action : scenario.actions) {
     if (action.kind != Action::Kind::kPunch) continue;
     if (const std::optional<planner::PunchPlan> refused = CheckPunchAction(action, *m.arena)) {
-      throw Locate(scenario, input::InputError("actions[" + std::to_string(action.index) + "].punch",
-                                               refused->message +
-                                                   " (from the start poses; move the robots closer with "
-                                                   "robots.distance_m)"));
+      throw Locate(scenario, WithDraws(input::InputError("actions[" + std::to_string(action.index) + "].punch",
+                                                         refused->message +
+                                                             " (from the start poses; move the robots closer "
+                                                             "with robots.distance_m)"),
+                                       scenario, def.distance_m));
     }
   }
   m.total_steps = std::llround(scenario.duration_s / scenario.physics.step_s);
@@ -132,6 +271,7 @@ struct SimulationState::Impl {
   const void* owner = nullptr;  // the Simulation::Impl it was taken from
   size_t next_action = 0;
   StrikeTracker strikes;
+  std::vector<StepRecord> steps;
 };
 
 std::uint64_t SimulationState::Hash() const {
@@ -145,7 +285,7 @@ SimulationState Simulation::Snapshot() {
   SimulationState state;
   state.arena_ = impl_->arena->Snapshot();
   state.impl_ = std::make_shared<const SimulationState::Impl>(
-      SimulationState::Impl{impl_.get(), impl_->next_action, impl_->strikes});
+      SimulationState::Impl{impl_.get(), impl_->next_action, impl_->strikes, impl_->steps});
   return state;
 }
 
@@ -156,6 +296,7 @@ void Simulation::Restore(const SimulationState& state) {
   impl_->arena->Restore(state.arena_);
   impl_->next_action = state.impl_->next_action;
   impl_->strikes = state.impl_->strikes;
+  impl_->steps = state.impl_->steps;
 }
 
 arena::StepStatus Simulation::Step() {
@@ -168,7 +309,10 @@ arena::StepStatus Simulation::Step() {
     ++m.next_action;
   }
   const arena::StepStatus status = m.arena->Step();
-  if (status.ok) m.strikes.Update(m.arena.get());
+  if (status.ok) {
+    m.strikes.Update(m.arena.get());
+    m.MeasureSteps();
+  }
   return status;
 }
 
@@ -211,7 +355,8 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
                   {"solver_iterations", m.scenario.physics.solver_iterations},
                   {"friction", m.scenario.physics.friction},
                   {"gravity_m_s2", m.scenario.physics.gravity_m_s2}};
-  j["distance_m"] = m.scenario.distance_m;
+  j["distance_m"] = a.def().distance_m;
+  if (m.start_draws) j["start_jitter"] = StartJitterJson(*m.scenario.start_jitter, *m.start_draws, m.models);
 
   // Servo compliance over both robots, then per robot. Speeds are judged
   // against each joint's own limit (speed / limit).
@@ -317,6 +462,29 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
     strikes.push_back(sj);
   }
   j["strikes"] = strikes;
+
+  // Only with step actions: a scenario without them reports as it always has.
+  if (!m.steps.empty()) {
+    Json steps = Json::array();
+    for (const StepRecord& step : m.steps) {
+      const planner::StepDef& def = step.action->step.step;
+      Json sj;
+      sj["robot"] = kRobotNames[step.action->robot];
+      sj["at_s"] = step.action->at_s;
+      sj["foot"] = def.stepping == planner::Side::kLeft ? "left" : "right";
+      sj["forward_m"] = def.step_m;
+      sj["plan_status"] = step.plan_status;
+      if (!step.note.empty()) sj["note"] = step.note;
+      const bool planned = step.plan_status == "ok";
+      sj["end_s"] = planned ? Json(step.t_end_s) : Json(nullptr);
+      sj["planned_sole_m"] = planned ? Vec(step.planned_W) : Json(nullptr);
+      sj["landed_sole_m"] = step.landed_W ? Vec(*step.landed_W) : Json(nullptr);
+      sj["landing_error_m"] =
+          step.landed_W ? Json((*step.landed_W - step.planned_W).head<2>().norm()) : Json(nullptr);
+      steps.push_back(sj);
+    }
+    j["steps"] = steps;
+  }
 
   Json hits = Json::array();
   for (const arena::Hit& h : a.ledger().hits) {

@@ -39,27 +39,28 @@ void Name(const planner::PunchRequest& request, StrikeRecord* record) {
   record->timing = planner::TimingName(request.timing);
 }
 
-// The first servo tick at or after t: trajectories start on the tick grid.
-double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
-
 // Ticks from a punch's start to the sample nearest its first-contact
 // configuration (the last raw waypoint), in the limb's dofs.
-double TicksToContact(const planner::PunchPlan& plan) {
-  const Eigen::VectorXd& contact = plan.raw_waypoints.back();
-  const robots::JointTrajectory& tr = plan.trajectory;
-  size_t best = 0;
+// The sample of `tr` from `first` on nearest to the configuration q (the
+// largest difference over the trajectory's dofs); `first` when none is.
+size_t NearestSample(const robots::JointTrajectory& tr, const Eigen::VectorXd& q, size_t first) {
+  size_t best = first;
   double best_distance = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < tr.samples.size(); ++k) {
+  for (size_t k = first; k < tr.samples.size(); ++k) {
     double d = 0.0;
     for (size_t i = 0; i < tr.dofs.size(); ++i) {
-      d = std::max(d, std::abs(tr.samples[k][static_cast<Eigen::Index>(i)] - contact[tr.dofs[i]]));
+      d = std::max(d, std::abs(tr.samples[k][static_cast<Eigen::Index>(i)] - q[tr.dofs[i]]));
     }
     if (d < best_distance) {
       best_distance = d;
       best = k;
     }
   }
-  return static_cast<double>(best);
+  return best;
+}
+
+double TicksToContact(const planner::PunchPlan& plan) {
+  return static_cast<double>(NearestSample(plan.trajectory, plan.raw_waypoints.back(), 0));
 }
 
 }  // namespace
@@ -254,7 +255,8 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
       StartKick(action, arena, &record);
       break;
     case Action::Kind::kPose:
-      motions_.pop_back();
+    case Action::Kind::kStep:
+      motions_.pop_back();  // not strikes (the simulation does not start them here)
       return;
   }
   records_.push_back(record);
@@ -276,18 +278,7 @@ void StrikeTracker::Retract(size_t strike, arena::Arena* arena) {
   if (motion.retract_start >= tr.samples.size()) return;
   const double t0 = NextTick(arena->time_s(), tr.tick_s);
   const Eigen::VectorXd setpoint = arena->servo(records_[strike].robot).Setpoint(arena->time_s());
-  size_t nearest = motion.retract_start;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = motion.retract_start; k < tr.samples.size(); ++k) {
-    double d = 0.0;
-    for (size_t i = 0; i < tr.dofs.size(); ++i) {
-      d = std::max(d, std::abs(tr.samples[k][static_cast<Eigen::Index>(i)] - setpoint[tr.dofs[i]]));
-    }
-    if (d < best) {
-      best = d;
-      nearest = k;
-    }
-  }
+  const size_t nearest = NearestSample(tr, setpoint, motion.retract_start);
   // Not once the trajectory has passed that sample by itself.
   if (t0 >= tr.t_start_s + static_cast<double>(nearest) * tr.tick_s) return;
   records_[strike].retract_at_s = t0;
@@ -371,5 +362,7 @@ void StrikeTracker::Update(arena::Arena* arena_ptr) {
     Retract(i, arena_ptr);
   }
 }
+
+double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
 
 }  // namespace naobox::scenarios

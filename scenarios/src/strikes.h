@@ -18,6 +18,9 @@ planner::PunchPlan PlanPunchAction(const Action& action, const arena::Arena& are
 // ... or only checked (planner::CheckPunch): the refusal, or nothing.
 std::optional<planner::PunchPlan> CheckPunchAction(const Action& action, const arena::Arena& arena);
 
+// The first servo tick at or after t: trajectories start on the tick grid.
+double NextTick(double t, double tick);
+
 class StrikeTracker {
  public:
   // Plans the action from the arena's current state and commands it.

@@ -31,7 +31,8 @@ quiet() {
 say "installing $build into $prefix"
 quiet "$cmake" --install "$build" --config "$config" --prefix "$prefix"
 for f in bin/naobox include/naobox/scenarios/simulation.h share/naobox/robots/nao/nao.urdf \
-         share/naobox/scenarios/default.yaml share/naobox/scenarios/table1/straight.yaml; do
+         share/naobox/scenarios/default.yaml share/naobox/scenarios/table1/straight.yaml \
+         share/bash-completion/completions/naobox; do
   [ -e "$prefix/$f" ] || fail "$f not installed"
 done
 config_file=$(find "$prefix" -name naoboxConfig.cmake)

@@ -237,6 +237,38 @@ TEST(PlanStep, StepsTheFootForwardWithinTheLimitAndTheSupport) {
   EXPECT_GT(plan.transfer_end_s, plan.transfer_start_s);
 }
 
+// Back as forward: the planted sole stays, the stepped one lands flat where
+// it was sent, within the servo limit and the support margin. (Sideways, the
+// swing leg's hip and ankle roll run out at 1 cm with the CoM over the stance
+// foot: a sidestep needs the ZMP-preview gait, not this quasi-static one.)
+TEST(PlanStep, StepsBack) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = testing::RedPose();
+  for (const auto& [stepping, back_m] : {std::pair{Side::kRight, 0.04}, std::pair{Side::kLeft, 0.03}}) {
+    SCOPED_TRACE(::testing::Message() << (stepping == Side::kLeft ? "left" : "right") << " foot " << back_m << " m back");
+    StepDef def;
+    def.stepping = stepping;
+    def.step_m = -back_m;
+    const StepPlan plan = PlanStep(Nao(), X_WB, q, def);
+    ASSERT_EQ(plan.status, StepStatus::kOk) << plan.message;
+    EXPECT_GE(plan.min_support_margin_m, def.com_margin_m);
+    const char* stepped = stepping == Side::kLeft ? "l_sole" : "r_sole";
+    const char* planted = stepping == Side::kLeft ? "r_sole" : "l_sole";
+    const Eigen::Isometry3d stepped0 = SolePose(X_WB, q, stepped), planted0 = SolePose(X_WB, q, planted);
+    for (size_t k = 1; k < plan.trajectory.samples.size(); ++k) {
+      EXPECT_LE((plan.trajectory.samples[k] - plan.trajectory.samples[k - 1]).cwiseAbs().maxCoeff(), kMaxStep_rad) << k;
+    }
+    const Eigen::Isometry3d end = SolePose(plan.X_WB.back(), plan.trajectory.samples.back(), stepped);
+    const Eigen::Vector3d moved = end.translation() - stepped0.translation();
+    EXPECT_NEAR(moved.x(), -back_m, 1e-4);  // RedPose faces +x
+    EXPECT_NEAR(moved.y(), 0.0, 1e-4);
+    EXPECT_NEAR(moved.z(), 0.0, 1e-4);
+    EXPECT_LT(AngleBetween(end.linear(), stepped0.linear()), 1e-4);
+    EXPECT_LT((SolePose(plan.X_WB.back(), plan.trajectory.samples.back(), planted).translation() -
+               planted0.translation()).norm(), 1e-9);
+  }
+}
+
 TEST(PlanStep, RefusesAFallenRobot) {
   Eigen::Isometry3d lying = testing::RedPose();
   lying.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();

@@ -96,8 +96,8 @@ WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBod
                                  const WholeBodyIkOptions& options = {});
 
 struct StepDef {
-  Side stepping = Side::kLeft;  // the foot that steps forward
-  double step_m = 0.04;         // how far it moves forward (x of the torso frame)
+  Side stepping = Side::kLeft;  // the foot that steps
+  double step_m = 0.04;         // how far it moves forward (x of the torso frame); < 0: back
   double lift_m = 0.012;        // sole clearance during the swing
   double shift_s = 0.6;         // CoM from between the feet to over the stance foot
   double swing_s = 0.5;         // the stepping foot in the air

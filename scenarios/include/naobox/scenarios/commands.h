@@ -28,9 +28,20 @@ struct ModelCommandOptions {
 int RunModelCommand(const ModelCommandOptions& options, std::ostream& out, std::ostream& err);
 
 struct RunOptions;
+struct ScenarioOverride;
+
+// --set PATH=VALUE (each) and --seed N as overrides of the scenario's fields,
+// in that order (--seed wins over --set seed=...). Returns false with *error
+// ("naobox <command>: error: --set: expected PATH=VALUE ...") for a --set
+// that is not of that form; the values are checked with the scenario.
+bool ToOverrides(const std::string& command, const std::vector<std::string>& sets,
+                 const std::optional<std::string>& seed, std::vector<ScenarioOverride>* overrides,
+                 std::string* error);
 
 struct RunCommandOptions {
   std::string scenario_path;
+  std::vector<std::string> sets;   // --set PATH=VALUE, in order
+  std::optional<std::string> seed; // --seed N; unset: the scenario's
   std::string out_dir;
   bool no_frames = false;
   std::optional<int> fps;  // unset: the scenario's
@@ -54,6 +65,8 @@ int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
 struct ValidateCommandOptions {
   std::vector<std::string> scenario_paths;  // each checked; the status is the worst
   bool quiet = false;
+  std::vector<std::string> sets{};          // --set PATH=VALUE, applied to each
+  std::optional<std::string> seed{};        // --seed N
 };
 int RunValidateCommand(const ValidateCommandOptions& options, std::ostream& out, std::ostream& err);
 
@@ -63,6 +76,14 @@ struct TableCommandOptions {
   std::string dir;  // the four Table I scenarios; empty: the bundled scenarios/table1/
 };
 int RunTableCommand(const TableCommandOptions& options, std::ostream& out, std::ostream& err);
+
+// naobox plot RUN_DIR: a finished run's plots (plot.py, matplotlib) written
+// into it (docs/plots.md). 2: not a run folder, a malformed one, or no python3
+// with matplotlib; 1: the plots failed (a write error).
+struct PlotCommandOptions {
+  std::string run_dir;
+};
+int RunPlotCommand(const PlotCommandOptions& options, std::ostream& out, std::ostream& err);
 
 // What main() knows that the command line does not say.
 struct CommandLineContext {

@@ -56,6 +56,15 @@ struct StepStrikeAction {
   bool lead_same = false;         // lead hand on the stepping foot's side (false: opposite, a cross)
 };
 
+// One foot steps forward or back (step.step_m < 0) and the robot stands
+// where it lands: the step of step_strike without the punch.
+struct StepAction {
+  planner::StepDef step;  // the stepping foot and step_m
+  // step_m's range: forward to step_strike's longest, back to where the
+  // quasi-static step still plans with the margin (tests/planner).
+  static constexpr input::Range kForwardRange{-0.05, 0.1, false, "m"};
+};
+
 struct KickAction {
   planner::KickDef kick;          // kicking side, timing (fast_end)
   planner::Target target = planner::Target::kTorso;
@@ -63,7 +72,7 @@ struct KickAction {
 };
 
 struct Action {
-  enum class Kind { kPose, kPunch, kStepStrike, kKick };
+  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep };
   double at_s = 0.0;
   int robot = 0;  // 0 red, 1 blue
   Kind kind = Kind::kPose;
@@ -71,6 +80,7 @@ struct Action {
   PunchAction punch;
   StepStrikeAction step_strike;
   KickAction kick;
+  StepAction step;
   int index = 0;  // position in the actions list, for messages ("actions[3]"); -1 commanded (ParseCommand)
 };
 
@@ -87,6 +97,19 @@ struct OutputSpec {
   bool timeseries_full = false;
 };
 
+// Randomised starts (the scenario's start_jitter): the start distance and
+// every joint angle of each start pose drawn uniformly within +- these from
+// the scenario's seed, so that a sweep over seeds shows how much a result
+// depends on the exact start. The same seed gives the same start, bit for bit.
+struct StartJitter {
+  double distance_m = 0.0;  // +- on robots.distance_m, m
+  double joints_deg = 0.0;  // +- on each joint of both start poses, degrees (then clamped to its limits)
+  // A few centimetres and degrees are what "the same fight, started a little
+  // differently" means; more is a different fight.
+  static constexpr input::Range kDistanceRange{0.0, 0.05, false, "m"};
+  static constexpr input::Range kJointsRange{0.0, 10.0, false, "deg"};
+};
+
 // The most actions a scenario may hold: both robots acting every 1.2 s for the
 // longest duration (600 s). Each action is checked, and each punch planned,
 // when the scenario is validated.
@@ -97,7 +120,8 @@ struct Scenario {
   std::string name;
   std::string description;
   double duration_s = 3.0;
-  long long seed = 1;
+  long long seed = 1;  // draws start_jitter's offsets; recorded in the report
+  std::optional<StartJitter> start_jitter;  // none: the start is as written
   arena::PhysicsDef physics;
   arena::ServoDef servo;
   double distance_m = 0.32;
@@ -139,6 +163,32 @@ Scenario LoadScenario(const std::filesystem::path& file);
 
 // Same, from text; `file` names it in messages and anchors relative paths.
 Scenario ParseScenario(const std::string& yaml, const std::filesystem::path& file);
+
+// A field of the scenario given on the command line (naobox run --set, --seed):
+// put into the document before it is read, so that it is checked exactly as
+// the file's own fields are; its errors are placed at `option` instead of a
+// line of the file ("--set physics.step_s=abc: error: physics.step_s: ...").
+struct ScenarioOverride {
+  std::string option;             // as written: "--set physics.step_s=abc", "--seed 7"
+  std::vector<std::string> path;  // mapping keys and list indices: {"actions", "0", "at_s"}
+  std::string value;              // YAML: "0.0005", "false", "[1, 2]", "{pose: stand}"
+};
+
+// "PATH=VALUE" as --set takes it: PATH is keys joined by '.', a list's index
+// as a key ("actions.0.at_s") or in brackets ("actions[0].at_s"); VALUE is
+// YAML, possibly empty (null). Returns false with *why set when `text` is not
+// of that form.
+bool ParseOverride(const std::string& text, ScenarioOverride* out, std::string* why);
+
+// LoadScenario and ParseScenario with `overrides` applied in order (a later
+// one wins). Each walks its path from the document's top: a missing mapping
+// key is added (so that an optional field can be set); a path through a
+// value that is not a mapping or list, or an index past a list's end, is a
+// ScenarioError at the option.
+Scenario LoadScenarioWithOverrides(const std::filesystem::path& file,
+                                   const std::vector<ScenarioOverride>& overrides);
+Scenario ParseScenarioWithOverrides(const std::string& yaml, const std::filesystem::path& file,
+                                    const std::vector<ScenarioOverride>& overrides);
 
 // Where the bundled models and scenarios are (robots/nao/nao.urdf,
 // scenarios/*.yaml, scenarios/table1/*.yaml): the first of
