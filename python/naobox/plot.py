@@ -210,15 +210,14 @@ def motion_end(strike, report):
 
 
 def limb_momentum_bound(strike):
-    """The most momentum the striking limb could carry (kg m/s).
+    """The most momentum the striking limb could carry along the attack (kg m/s).
 
-    Hook: a bound (from the servo speed limits and the limb's masses) is not
-    computed yet, by naobox or here, and report.json has no field for it. When
-    one exists, return it here: strike plots then draw it beside the measured
-    limb momentum. Until then None, and nothing is drawn.
+    report.json's limb_momentum_bound_kg_m_s: the joint-speed limits times the
+    limb's momentum per joint speed, at its configuration at first contact
+    (docs/planner.md, "The momentum bound"). None in reports from before it,
+    and for strikes without contact: then nothing is drawn.
     """
-    del strike
-    return None
+    return strike.get("limb_momentum_bound_kg_m_s")
 
 
 def strike_title(i, strike):
@@ -329,7 +328,8 @@ def plot_strike(plt, np, i, strike, report, series, path):
             ax_m.text(value + 0.01 * top, yy, f"{value:.3f}", va="center", fontsize=7)
         bound = limb_momentum_bound(strike)
         if bound is not None:
-            ax_m.axvline(bound, color=COLOURS[robot], linestyle="--", linewidth=1, label="limb momentum bound")
+            ax_m.axvline(bound, color=COLOURS[robot], linestyle="--", linewidth=1,
+                         label=f"limb momentum bound {bound:.3f} (joint-speed limits, base still)")
             ax_m.legend(fontsize=7, loc="lower right")
             top = max(top, bound)
         ax_m.set_xlim(0, top * 1.18)
@@ -641,6 +641,10 @@ def make_plots(run_dir, into, fps_override=None):
     if series is None:
         note(f"{os.path.join(run_dir, 'timeseries.csv')}: the run wrote no timeseries: no strike or fight plots")
         remove_stale(os.path.join(plots_dir, "fight.png"))
+        try:
+            os.rmdir(plots_dir)  # nothing in it: no plots/ folder that looks like the plots
+        except OSError:
+            pass
     else:
         for i, strike in enumerate(report["strikes"], start=1):
             plot_strike(plt, np, i, strike, report, series, os.path.join(plots_dir, f"strike_{i:02d}.png"))

@@ -92,7 +92,8 @@ _naobox() {
   fi
   case $command in
     run | validate) _naobox_files "$cur" yaml yml ;;
-    model) _naobox_files "$cur" urdf ;;
+    model | bound) _naobox_files "$cur" urdf ;;
+    plot) _naobox_folders "$cur" ;;
     help) _naobox_add -W "$(_naobox_names "$program" commands)" -- "$cur" ;;
     table) ;;  # no arguments but options
     *)

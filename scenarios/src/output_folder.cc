@@ -32,6 +32,12 @@ constexpr double kPngBytesPerPixel = 0.25;
 constexpr double kTimeseriesRowBytes = 128;
 // report.json measured 10 KB for the default fight; hits add about 0.5 KB each.
 constexpr double kReportBytes = 1 << 20;
+// replay.html: 0.57 MB of script, and per simulated second 100 samples of
+// 40 links' poses and a camera in base64 (the default 5 s fight's page
+// measured 1.37 MB): a fixed part and a rate above both. The plots are
+// about 0.4 MB for a few strikes.
+constexpr double kReplayFixedBytes = 2 << 20;
+constexpr double kReplayBytesPerSecond = 200e3;
 
 constexpr std::string_view kStagingPrefix = ".naobox-run-";
 constexpr std::string_view kMarkerTempPrefix = ".naobox-output.tmp-";
@@ -262,7 +268,8 @@ OutputEstimate EstimateOutput(const Scenario& scenario, const OutputSpec& output
   const double pixels = static_cast<double>(output.width) * static_cast<double>(output.height);
   const double bytes =
       static_cast<double>(e.frames) * (kPngFixedBytes + kPngBytesPerPixel * pixels) +
-      static_cast<double>(e.timeseries_rows) * kTimeseriesRowBytes + kReportBytes;
+      static_cast<double>(e.timeseries_rows) * kTimeseriesRowBytes + kReportBytes + kReplayFixedBytes +
+      kReplayBytesPerSecond * scenario.duration_s;
   e.bytes = static_cast<std::uintmax_t>(std::min(bytes, 1e18));
   return e;
 }
@@ -325,13 +332,14 @@ OutputFolder::OutputFolder(const fs::path& dir, const ClaimOptions& options) : d
     CheckForeign(c, options.force);
     staging_name_ = std::string(kStagingPrefix) + std::to_string(::getpid()) + "-" + RandomHex();
     staging_ = dir_ / staging_name_;
-    // What goes: all of naobox's earlier outputs, or only those to be
-    // written again when adding to a finished run (the rest stay its own).
+    // What goes: all of naobox's earlier outputs; when adding to a finished
+    // run only the leftovers of a run cut short (the rest stay its own, and
+    // what is written again replaces its old self only when published).
+    replace_only_ = options.replace_only;
     std::vector<std::string> removed;
     for (const std::string& name : c.owned) {
-      const auto& only = options.replace_only;
-      const bool leftover = IsStagingName(name) || name.starts_with(kMarkerTempPrefix);  // of a run cut short
-      if (only.empty() || leftover || std::find(only.begin(), only.end(), name) != only.end()) {
+      const bool leftover = IsStagingName(name) || name.starts_with(kMarkerTempPrefix);
+      if (replace_only_.empty() || leftover) {
         removed.push_back(name);
       } else {
         published_.push_back(name);
@@ -374,11 +382,23 @@ void OutputFolder::Publish(std::string_view name, std::string_view final_name) {
   std::error_code ec;
   const fs::path from = staging_ / name;
   if (!fs::exists(fs::symlink_status(from, ec))) return;
+  const bool replaces = std::find(replace_only_.begin(), replace_only_.end(), final_name) != replace_only_.end();
+  if (replaces) {
+    // The earlier one (naobox's own: the claim checked) goes just before its
+    // replacement arrives; a folder cannot be renamed over.
+    fs::remove_all(dir_ / final_name, ec);
+    if (ec) {
+      throw std::runtime_error(std::string(final_name) + ": the earlier one cannot be removed (" + ec.message() +
+                               ")");
+    }
+  }
   fs::rename(from, dir_ / final_name, ec);
   if (ec)
     throw std::runtime_error(std::string(final_name) + ": cannot be moved into place (" +
                              ec.message() + ")");
-  published_.emplace_back(final_name);
+  if (std::find(published_.begin(), published_.end(), final_name) == published_.end()) {
+    published_.emplace_back(final_name);
+  }
 }
 
 void OutputFolder::Stage(std::string_view name, const std::string& text) {

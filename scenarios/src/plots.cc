@@ -2,9 +2,8 @@
 // the `naobox plot RUN_DIR` command.
 #include "plots.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
+#include "child_process.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string_view>
@@ -24,7 +24,6 @@
 #include "naobox/scenarios/output_folder.h"
 #include "naobox/scenarios/scenario.h"
 
-extern char** environ;
 
 namespace naobox::scenarios {
 namespace {
@@ -34,23 +33,9 @@ namespace fs = std::filesystem;
 // plot.py's exit statuses (its docstring): 1 a write failed, 2 bad input, 3 no numpy/matplotlib.
 constexpr int kScriptBadInput = 2;
 constexpr int kScriptNoMatplotlib = 3;
-// What is kept of the script's output (a traceback is a few KB).
-constexpr size_t kMaxOutputBytes = 64 * 1024;
-
 constexpr const char* kNoPython = "plots skipped: no python3 with matplotlib (apt-get install python3-matplotlib)";
 
 std::string Shown(const fs::path& p) { return input::Printable(p.string(), std::string::npos); }
-
-fs::path FindOnPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return {};
-  std::stringstream dirs(path);
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return {};
-}
 
 // The interpreters to try, in order, each once: $NAOBOX_PYTHON (a path or a
 // name looked up on PATH), /usr/bin/python3 (Debian's, where apt installs
@@ -59,7 +44,7 @@ std::vector<std::string> Interpreters() {
   std::vector<std::string> found;
   if (const char* env = std::getenv("NAOBOX_PYTHON"); env != nullptr && *env != '\0') found.emplace_back(env);
   if (::access("/usr/bin/python3", X_OK) == 0) found.emplace_back("/usr/bin/python3");
-  if (const fs::path on_path = FindOnPath("python3"); !on_path.empty()) found.push_back(on_path.string());
+  if (const auto on_path = FindOnPath("python3")) found.push_back(on_path->string());
   std::vector<std::string> unique, seen;
   for (const std::string& program : found) {
     std::error_code ec;
@@ -71,60 +56,6 @@ std::vector<std::string> Interpreters() {
     unique.push_back(program);
   }
   return unique;
-}
-
-struct ChildResult {
-  int start_error = 0;   // non-zero: the program could not be started (an errno)
-  int exit_status = -1;  // -1: it did not exit normally
-  int signal = 0;        // the signal that ended it
-  std::string output;    // its stdout and stderr, interleaved as written
-};
-
-// Runs `args` (args[0] looked up on PATH when it has no slash; no shell) with
-// stdin from /dev/null and stdout and stderr captured together.
-ChildResult RunCaptured(std::vector<std::string> args) {
-  ChildResult result;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    result.start_error = errno;
-    return result;
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (spawned != 0) {
-    ::close(fds[0]);
-    result.start_error = spawned;
-    return result;
-  }
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n > 0) {
-      if (result.output.size() < kMaxOutputBytes) result.output.append(buffer, static_cast<size_t>(n));
-    } else if (n < 0 && errno == EINTR) {
-      continue;
-    } else {
-      break;
-    }
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return result;
-  }
-  if (WIFEXITED(status)) result.exit_status = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
-  return result;
 }
 
 // The script's output: "wrote PATH" lines, "plot.py: error: ..." and
@@ -185,7 +116,7 @@ std::string WroteMessage(const ScriptOutput& script, const fs::path& into_dir, c
 // MakePlots, with plot.py's exit status (-1 when it did not run or exit).
 // Messages name the files under `shown_dir`.
 PlotOutcome RunPlotScript(const fs::path& run_dir, const fs::path& into_dir, const fs::path& shown_dir,
-                          int* script_status) {
+                          std::optional<int> fps, int* script_status) {
   *script_status = -1;
   const fs::path script = ProjectDir() / "python" / "naobox" / "plot.py";
   std::error_code ec;
@@ -194,7 +125,10 @@ PlotOutcome RunPlotScript(const fs::path& run_dir, const fs::path& into_dir, con
             "plots failed: " + Shown(script) + " not found (naobox's data folder lacks its plot script)"};
   }
   for (const std::string& python : Interpreters()) {
-    const ChildResult child = RunCaptured({python, script.string(), run_dir.string(), "--into", into_dir.string()});
+    std::vector<std::string> args = {python, script.string(), "--into", into_dir.string()};
+    if (fps) args.insert(args.end(), {"--fps", std::to_string(*fps)});
+    args.insert(args.end(), {"--", run_dir.string()});  // a folder named "-x" is a folder
+    const ChildResult child = RunCaptured(std::move(args));
     if (child.start_error != 0) continue;  // not there, not executable: the next
     *script_status = child.exit_status;
     if (child.exit_status == kScriptNoMatplotlib) continue;
@@ -217,10 +151,10 @@ PlotOutcome RunPlotScript(const fs::path& run_dir, const fs::path& into_dir, con
 
 }  // namespace
 
-PlotOutcome MakePlots(const fs::path& run_dir, const fs::path& into_dir) {
+PlotOutcome MakePlots(const fs::path& run_dir, const fs::path& into_dir, std::optional<int> fps) {
   int status = 0;
   // Relative names: the caller may have pointed into_dir at a staging folder.
-  return RunPlotScript(run_dir, into_dir, fs::path(), &status);
+  return RunPlotScript(run_dir, into_dir, fs::path(), fps, &status);
 }
 
 int RunPlotCommand(const PlotCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -246,6 +180,7 @@ int RunPlotCommand(const PlotCommandOptions& options, std::ostream& out, std::os
   std::unique_ptr<OutputFolder> folder;
   try {
     ClaimOptions claim;
+    claim.force = options.force;
     claim.replace_only = {"plots", "contact_sheet.png"};
     folder = std::make_unique<OutputFolder>(dir, claim);
   } catch (const OutputFolderError& e) {
@@ -253,7 +188,7 @@ int RunPlotCommand(const PlotCommandOptions& options, std::ostream& out, std::os
     return kExitBadInput;
   }
   int script_status = 0;
-  PlotOutcome outcome = RunPlotScript(dir, folder->staging_dir(), dir, &script_status);
+  PlotOutcome outcome = RunPlotScript(dir, folder->staging_dir(), dir, std::nullopt, &script_status);
   if (outcome.status == PlotOutcome::Status::kOk) {
     try {
       folder->Publish("plots", "plots");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace naobox::scenarios {
@@ -25,6 +26,9 @@ struct PlotOutcome {
 // message. kOk's message names the files relative to into_dir ("plots: wrote
 // plots/ (strike_01.png, fight.png) and contact_sheet.png"), so that into_dir
 // may be a run's staging folder, published after.
-PlotOutcome MakePlots(const std::filesystem::path& run_dir, const std::filesystem::path& into_dir);
+// `fps`: the run's frame rate (else plot.py infers it from report.json's
+// frame count and duration).
+PlotOutcome MakePlots(const std::filesystem::path& run_dir, const std::filesystem::path& into_dir,
+                      std::optional<int> fps = std::nullopt);
 
 }  // namespace naobox::scenarios

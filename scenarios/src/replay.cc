@@ -78,16 +78,6 @@ std::string JsonForScript(const std::string& json) {
   return out;
 }
 
-// The bundle goes in as it is: esbuild already escapes "</script" in the
-// strings it writes, and this says so if that ever changes.
-const std::string& CheckedScript(const std::string& script) {
-  std::string lower(script);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower.find("</script") != std::string::npos || lower.find("<!--") != std::string::npos) {
-    throw std::runtime_error("the replay bundle holds '</script' or '<!--' and cannot be inlined");
-  }
-  return script;
-}
 
 std::string HtmlText(const std::string& text) {
   std::string out;
@@ -105,12 +95,19 @@ std::string HtmlText(const std::string& text) {
 
 }  // namespace
 
+// The bundle goes in as it is: esbuild already escapes "</script" in the
+// strings it writes, and this says so if that ever changes.
+void CheckReplayBundle(const std::string& bundle) {
+  std::string lower(bundle);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.find("</script") != std::string::npos || lower.find("<!--") != std::string::npos) {
+    throw std::runtime_error("the replay bundle holds '</script' or '<!--' and cannot be inlined");
+  }
+}
+
 ReplayRecorder::ReplayRecorder(const arena::Arena& arena, render::CameraPreset camera, double aspect,
                                std::string title)
     : camera_(camera), aspect_(aspect), title_(std::move(title)) {
-  for (int r = 0; r < 2; ++r) {
-    for (const robots::Link& link : arena.model(r).links()) links_ += link.visuals.empty() ? 0 : 1;
-  }
   Record(arena);
 }
 
@@ -191,7 +188,8 @@ std::string ReplayRecorder::Html(const arena::Arena& arena, const std::string& r
   html += "<script type=\"application/json\" id=\"naobox-replay-data\">";
   html += JsonForScript(data.dump());
   html += "</script>\n<script>\n";
-  html += CheckedScript(bundle);
+  CheckReplayBundle(bundle);
+  html += bundle;
   html += "\n</script>\n</body>\n</html>\n";
   return html;
 }

@@ -37,11 +37,14 @@ class ReplayRecorder {
   render::CameraPreset camera_;
   double aspect_;
   std::string title_;
-  int links_ = 0;                // shapes' links over both robots, in Record's order
   std::vector<double> times_s_;  // per sample
   std::vector<float> poses_;     // per sample and link: x y z, qx qy qz qw
   std::vector<float> cameras_;   // per sample: eye, target, up (world), fov_y (rad)
 };
+
+// Throws std::runtime_error when the built bundle cannot be inlined in a
+// page (it holds "</script" or "<!--"; esbuild escapes them in strings).
+void CheckReplayBundle(const std::string& bundle);
 
 // The built replay bundle: <data dir>/replay/replay.js when installed, the
 // build tree's replay/replay.js for a program in it; nullopt when neither

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <ostream>
 
@@ -55,8 +56,18 @@ bool ToOverrides(const std::string& command, const std::vector<std::string>& set
     }
     overrides->push_back(std::move(o));
   }
-  // --seed N is --set seed=N, last so that it wins, and named as given.
-  if (seed) overrides->push_back({"--seed " + input::Printable(*seed), {"seed"}, *seed});
+  // --seed N is --set seed=N, last so that it wins, and named as given. It
+  // is read as decimal digits only: as YAML, 010 would be octal and 0x10 hex.
+  if (seed) {
+    const bool digits = !seed->empty() && seed->size() <= 20 &&
+                        std::all_of(seed->begin(), seed->end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits) {
+      *error = "naobox " + command + ": error: --seed: expected a decimal integer, got '" + input::Printable(*seed) + "'";
+      return false;
+    }
+    const size_t first = std::min(seed->find_first_not_of('0'), seed->size() - 1);  // 010 is 10
+    overrides->push_back({"--seed " + input::Printable(*seed), {"seed"}, seed->substr(first)});
+  }
   return true;
 }
 

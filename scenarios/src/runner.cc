@@ -1,8 +1,5 @@
 #include "naobox/scenarios/runner.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -10,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -24,12 +22,12 @@
 #include "naobox/scenarios/names.h"
 #include "naobox/scenarios/output_folder.h"
 #include "naobox/scenarios/simulation.h"
+#include "child_process.h"
 #include "plots.h"
 #include "replay.h"
 #include "scene_builder.h"
 #include "timeseries.h"
 
-extern char** environ;
 
 namespace naobox::scenarios {
 namespace {
@@ -42,36 +40,21 @@ constexpr std::uintmax_t kMaxReplayBundleBytes = 16u << 20;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-bool OnPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
-  }
-  return false;
-}
-
 // ffmpeg with an argument vector (no shell). Returns an error message or "".
 std::string MakeVideo(const fs::path& frames_dir, int fps, const fs::path& video) {
   const std::string pattern = (frames_dir / "frame_%06d.png").string();
-  const std::string rate = std::to_string(fps);
-  const std::string out = video.string();
   // yuv420p needs even sides: an odd one is padded by a pixel (the frames keep their size).
-  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate, "-i", pattern,
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
-                                   "-pix_fmt", "yuv420p", out};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0) {
-    return "could not start ffmpeg";
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    return "ffmpeg failed (status " + std::to_string(WEXITSTATUS(status)) + ")";
+  const ChildResult ffmpeg = RunCaptured({"ffmpeg", "-y", "-loglevel", "error", "-framerate", std::to_string(fps),
+                                          "-i", pattern, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+                                          "-pix_fmt", "yuv420p", video.string()});
+  if (ffmpeg.start_error != 0) return "could not start ffmpeg (" + std::string(std::strerror(ffmpeg.start_error)) + ")";
+  if (ffmpeg.exit_status != 0) {
+    std::string why = ffmpeg.exit_status < 0 ? "ffmpeg was killed by signal " + std::to_string(ffmpeg.signal)
+                                             : "ffmpeg failed (status " + std::to_string(ffmpeg.exit_status) + ")";
+    if (const std::string last = LastLine(ffmpeg.output); !last.empty()) {
+      why += ": " + input::Printable(last, 200);
+    }
+    return why;
   }
   return "";
 }
@@ -144,7 +127,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   if (options.video && !out.frames)
     return bad_input("naobox run: error: --video: needs frames (drop --no-frames)");
   // Before the run, not after it: a missing ffmpeg is known now.
-  if (options.video && !OnPath("ffmpeg")) {
+  if (options.video && !FindOnPath("ffmpeg")) {
     return bad_input("naobox run: error: --video: ffmpeg is not installed (apt-get install ffmpeg); "
                      "without --video the run writes the PNG frames only");
   }
@@ -194,13 +177,15 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   std::string replay_bundle;
   if (options.replay && failure.empty()) {
     if (const auto bundle = ReplayBundlePath()) {
+      // A bundle that cannot be used costs the run its replay, not the run.
       try {
         replay_bundle = input::ReadInputFile(*bundle, kMaxReplayBundleBytes, "replay bundle");
-      } catch (const input::InputFileError& e) {
-        failure = e.what();
+        CheckReplayBundle(replay_bundle);
+        replay = std::make_unique<ReplayRecorder>(sim->arena(), *render::ParseCameraPreset(out.camera),
+                                                  static_cast<double>(out.width) / out.height, scenario.name);
+      } catch (const std::exception& e) {
+        log << "naobox: warning: no replay.html: " << e.what() << "\n";
       }
-      replay = std::make_unique<ReplayRecorder>(sim->arena(), *render::ParseCameraPreset(out.camera),
-                                                static_cast<double>(out.width) / out.height, scenario.name);
     } else if (!options.quiet) {
       log << "naobox: no replay.html: the replay page was not built (it needs Node.js and npm when "
              "naobox is built; scripts/setup installs them)\n";
@@ -304,11 +289,23 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       }
     }
   }
+  // The plots from the staged report, timeseries and frames, so that
+  // report.json still comes last. A plot that fails costs the run its plots,
+  // not the run (the warning says why; naobox plot draws them again).
+  std::optional<PlotOutcome> plots;
+  if (options.plots && failure.empty()) {
+    plots = MakePlots(folder->staging_dir(), folder->staging_dir(),
+                      out.frames ? std::optional<int>(out.fps) : std::nullopt);
+  }
   const std::string suffix = failure.empty() ? "" : ".partial";
   try {
     if (out.frames) folder->Publish("frames", frames_dir_name());
     folder->Publish("timeseries.csv", "timeseries.csv" + suffix);
     if (replay && failure.empty()) folder->Publish("replay.html", "replay.html");
+    if (plots && plots->status == PlotOutcome::Status::kOk) {
+      folder->Publish("plots", "plots");
+      folder->Publish("contact_sheet.png", "contact_sheet.png");
+    }
     if (report_staged) folder->Publish("report.json", "report.json");
   } catch (const std::exception& e) {
     if (failure.empty()) failure = std::string("after the run: ") + e.what();
@@ -341,25 +338,17 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
     if (!options.quiet) log << "naobox: wrote " << (result.out_dir / "fight.mp4").string() << "\n";
   }
 
-  if (options.plots) {
-    // From the published report, timeseries and frames, into the staging
-    // folder, then into place. A plot that fails fails the run (exit 1) with
-    // the fight's own outputs complete; no matplotlib only skips them.
-    const PlotOutcome plots = MakePlots(result.out_dir, folder->staging_dir());
-    if (plots.status == PlotOutcome::Status::kFailed) {
-      result.exit_code = 1;
-      result.error = plots.message + " (the report and the frames are complete)";
-      return result;
+  if (plots) {
+    switch (plots->status) {
+      case PlotOutcome::Status::kOk:
+      case PlotOutcome::Status::kSkipped:
+        if (!options.quiet) log << "naobox: " << plots->message << "\n";
+        break;
+      case PlotOutcome::Status::kFailed:
+        log << "naobox: warning: " << plots->message << " (naobox plot " << result.out_dir.string()
+            << " tries again)\n";
+        break;
     }
-    try {
-      folder->Publish("plots", "plots");
-      folder->Publish("contact_sheet.png", "contact_sheet.png");
-    } catch (const std::exception& e) {
-      result.exit_code = 1;
-      result.error = std::string("plots: ") + e.what();
-      return result;
-    }
-    if (!options.quiet) log << "naobox: " << plots.message << "\n";
   }
 
   if (options.profile) {

@@ -574,7 +574,7 @@ std::vector<BadCommandLine> BadCommandLines() {
        {"run", "SCENARIO", "--bogus"},
        "naobox: error: command line: The following argument was not expected: --bogus"},
       {"no scenario", {"run"}, "naobox: error: command line: SCENARIO is required"},
-      {"unknown command", {"fight", "SCENARIO"}, "naobox: error: unknown command 'fight' (commands: model, run"},
+      {"unknown command", {"fight", "SCENARIO"}, "naobox: error: unknown command 'fight' (commands: model, bound, run"},
       {"misspelt command", {"runn", "SCENARIO"}, "naobox: error: unknown command 'runn' (did you mean 'run'?)"},
       {"help for an unknown command", {"help", "rnu"}, "naobox: error: unknown command 'rnu' (did you mean 'run'?)"},
       {"no command", {}, "naobox: error: command line: A subcommand is required"},
@@ -608,7 +608,10 @@ std::vector<BadCommandLine> BadCommandLines() {
       {"set through a value", {"run", "SCENARIO", "--set", "duration_s.x=1"},
        "--set duration_s.x=1: error: duration_s: holds a value, not a mapping or list"},
       {"seed as text", {"run", "SCENARIO", "--seed", "lucky"},
-       "--seed lucky: error: seed: expected an integer, got 'lucky'"},
+       "naobox run: error: --seed: expected a decimal integer, got 'lucky'"},
+      // Decimal only: as YAML 0x10 would be 16 (and 010 octal 8).
+      {"seed in hex", {"validate", "SCENARIO", "--seed", "0x10"},
+       "naobox validate: error: --seed: expected a decimal integer, got '0x10'"},
       {"seed past 2^32", {"validate", "SCENARIO", "--seed", "4294967296"},
        "--seed 4294967296: error: seed: must be in [0, 4294967295], got 4294967296"},
   };

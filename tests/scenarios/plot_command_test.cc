@@ -65,15 +65,18 @@ TEST_F(PlotCommandTest, AFolderWithoutAReportIsBadInputAndGetsNothing) {
 
 TEST_F(PlotCommandTest, AMalformedReportIsBadInput) {
   std::ofstream(dir_ / "report.json") << "{\"scenario\": ";
-  std::ofstream(dir_ / ".naobox-output") << "report.json\n";  // a naobox run's folder
+  // A naobox run's folder, with plots from before: a failed plot leaves them.
+  fs::create_directory(dir_ / "plots");
+  std::ofstream(dir_ / "plots" / "fight.png") << "earlier";
+  std::ofstream(dir_ / ".naobox-output") << "report.json\nplots\n";
   EXPECT_EQ(Plot(dir_), kExitBadInput);
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "fight.png"));
   // plot.py names the file; with no python3 at all the plots are skipped, also exit 2.
   const std::string err = err_.str();
   EXPECT_TRUE(err.find((dir_ / "report.json").string() + ":1:") != std::string::npos ||
               err.find("no python3 with matplotlib") != std::string::npos)
       << err;
   EXPECT_EQ(err.find('\n'), err.size() - 1) << "one line: " << err;
-  EXPECT_FALSE(fs::exists(dir_ / "plots"));
 }
 
 // As a run's output folder: one naobox did not write is refused, as `naobox run --out` refuses it.

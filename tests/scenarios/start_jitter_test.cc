@@ -83,6 +83,14 @@ TEST_F(StartJitterTest, TheSameSeedGivesByteIdenticalReports) {
   EXPECT_EQ(Json::parse(a)["seed"], 7);
 }
 
+// --seed is decimal: leading zeros change nothing (as YAML, 010 would be octal 8).
+TEST_F(StartJitterTest, ASeedWithLeadingZerosIsTheSameSeed) {
+  const fs::path file = Write("zeros", Jitter());
+  const std::string padded = Run(file, "010", "padded"), plain = Run(file, "10", "plain");
+  EXPECT_EQ(Json::parse(padded)["seed"], 10);
+  EXPECT_EQ(padded, plain);
+}
+
 TEST_F(StartJitterTest, DifferentSeedsDrawDifferentStartsWithinTheRanges) {
   const fs::path file = Write("seeds", Jitter());
   std::set<double> distances;

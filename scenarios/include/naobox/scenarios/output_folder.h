@@ -53,9 +53,10 @@ class OutputFolderError : public std::runtime_error {
 struct ClaimOptions {
   bool force = false;               // write beside files naobox did not make
   std::uintmax_t needed_bytes = 0;  // the run's estimated output
-  // Adding to a finished run's folder (naobox plot): of naobox's earlier
-  // outputs only these are removed (to be written again); the rest stay, and
-  // stay listed in the marker. Empty: a new run, which removes them all.
+  // Adding to a finished run's folder (naobox plot): naobox's earlier
+  // outputs stay, and stay listed in the marker; these names may be
+  // published again, each replacing its earlier self as it is (so a failure
+  // before leaves the old one). Empty: a new run, which removes them all.
   std::vector<std::string> replace_only;
 };
 
@@ -99,7 +100,8 @@ class OutputFolder {
   std::filesystem::path dir_;
   std::filesystem::path staging_;
   std::string staging_name_;
-  std::vector<std::string> published_;  // final names this run moved into place
+  std::vector<std::string> published_;  // final names this run moved into place (or kept)
+  std::vector<std::string> replace_only_;
   int lock_fd_ = -1;
 };
 

@@ -1,0 +1,30 @@
+// Internal to scenarios: running a helper program (ffmpeg, python3) with an
+// argument vector, no shell.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace naobox::scenarios {
+
+// `program` in the absolute folders of PATH (empty and relative entries are
+// skipped: the working folder is never searched), executable; nullopt if none.
+std::optional<std::filesystem::path> FindOnPath(const std::string& program);
+
+struct ChildResult {
+  int start_error = 0;   // non-zero: the program could not be started (an errno)
+  int exit_status = -1;  // -1: it did not exit normally
+  int signal = 0;        // the signal that ended it
+  std::string output;    // its stdout and stderr, interleaved; the last 64 KB of them
+};
+
+// Runs `args` (args[0] is a path, or a name looked up with FindOnPath) with
+// stdin from /dev/null and stdout and stderr captured together.
+ChildResult RunCaptured(std::vector<std::string> args);
+
+// The last non-empty line of a program's output ("" if none).
+std::string LastLine(const std::string& output);
+
+}  // namespace naobox::scenarios
