@@ -4,6 +4,6 @@
 # Bullet stays out of the public headers.
 naobox_module(planner
   SOURCES ik.cc collision.cc potential_field.cc feature_waypoints.cc timing.cc punch.cc names.cc
-          whole_body.cc
+          whole_body.cc momentum_bound.cc
   PUBLIC_DEPS naobox::robots
   PRIVATE_DEPS naobox::bullet_shapes)

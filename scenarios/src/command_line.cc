@@ -77,12 +77,27 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
                   "JSON output, with every link origin in the zero pose (torso at the origin)");
   model->footer("Example:\n  naobox model robots/nao/nao.urdf --json > nao.json");
 
+  BoundCommandOptions bound_options;
+  CLI::App* bound = app.add_subcommand(
+      "bound",
+      "The most momentum a limb can carry along a direction under the joint-speed limits alone, "
+      "maximised over its configurations with the striking point ahead of the limb's first joint.");
+  bound->add_option("URDF", bound_options.urdf_path, "URDF file")->required();
+  bound->add_option("--limb", bound_options.limb, "LArm, RArm, LLeg or RLeg (default RArm)");
+  bound->add_option("--direction", bound_options.direction,
+                    "x, y, z, -x, -y, -z or a,b,c in the root frame: x forward, y left, z up (default x)");
+  bound->add_option("--samples", bound_options.samples, "random configurations before the refinement (default 4096)");
+  bound->add_option("--seed", bound_options.seed, "the sampling's seed (default 1)");
+  bound->add_flag("--json", bound_options.json, "JSON output");
+  bound->footer("Example:\n  naobox bound robots/nao/nao.urdf --limb RArm --direction x --json");
+
   RunCommandOptions run_options;
   int fps = 0;
   CLI::App* run =
       app.add_subcommand("run",
-                         "Run a scenario headless: writes DIR/report.json, DIR/timeseries.csv and "
-                         "DIR/frames/frame_000001.png ... (DIR defaults to out/<scenario name>).");
+                         "Run a scenario headless: writes DIR/report.json, DIR/timeseries.csv, "
+                         "DIR/frames/frame_000001.png ..., DIR/replay.html (the fight in a browser), "
+                         "DIR/plots/ and DIR/contact_sheet.png (DIR defaults to out/<scenario name>).");
   run->add_option("SCENARIO", run_options.scenario_path, "scenario YAML file")->required();
   std::string run_seed;
   run->add_option("--set", run_options.sets, kSetHelp)->type_name("PATH=VALUE")->allow_extra_args(false);
@@ -149,11 +164,13 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
       "plot", "Plot a finished run with matplotlib: RUN_DIR/plots/strike_01.png ..., RUN_DIR/plots/fight.png "
               "and RUN_DIR/contact_sheet.png (docs/plots.md).");
   plot->add_option("RUN_DIR", plot_options.run_dir, "a naobox run's output folder")->required();
+  plot->add_flag("--force", plot_options.force,
+                 "plot a folder that holds files naobox did not write (a copied run, say)");
   plot->footer("Example:\n  naobox run scenarios/default.yaml --out /tmp/d --no-plots && naobox plot /tmp/d");
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "Show the help of a command (naobox help run).");
-  help->add_option("COMMAND", help_topic, "model, run, validate, table or plot");
+  help->add_option("COMMAND", help_topic, "model, bound, run, validate, table or plot");
 
   // For the shell's completion (scenarios/completion/naobox.bash): what it
   // offers, from the program itself, so that the two cannot fall out of
@@ -232,6 +249,7 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   // command is naobox's (3), and says so.
   try {
     if (model->parsed()) return RunModelCommand(model_options, out, err);
+    if (bound->parsed()) return RunBoundCommand(bound_options, out, err);
     if (run->parsed()) return RunRunCommand(run_options, out, err);
     if (validate->parsed()) return RunValidateCommand(validate_options, out, err);
     if (table->parsed()) return RunTableCommand(table_options, out, err);

@@ -435,6 +435,10 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
     sj["t_contact_s"] = s.contact ? Json(s.t_contact_s) : Json(nullptr);
     sj["fist_speed_m_s"] = s.fist_speed_m_s;
     sj["limb_momentum_kg_m_s"] = s.limb_momentum_kg_m_s;
+    sj["limb_momentum_bound_kg_m_s"] = s.contact ? Json(s.limb_momentum_bound_kg_m_s) : Json(nullptr);
+    sj["limb_momentum_percent_of_bound"] = s.contact && s.limb_momentum_bound_kg_m_s > 0.0
+                                               ? Json(100.0 * s.limb_momentum_kg_m_s / s.limb_momentum_bound_kg_m_s)
+                                               : Json(nullptr);
     sj["body_momentum_kg_m_s"] = s.body_momentum_kg_m_s;
     sj["closing_speed_m_s"] = s.closing_speed_m_s;
     // The blow: the impact phase, the headline figure.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "naobox/planner/momentum_bound.h"
 #include "naobox/planner/punch.h"
 #include "naobox/planner/whole_body.h"
 #include "naobox/robots/summary.h"
@@ -322,6 +323,10 @@ void StrikeTracker::Update(arena::Arena* arena_ptr) {
       s.t_contact_s = hit.t_start_s;
       s.fist_speed_m_s = mine.point_speed_m_s;
       s.limb_momentum_kg_m_s = mine.limb_momentum_W.dot(s.attack_direction_W);
+      s.limb_momentum_bound_kg_m_s =
+          planner::LimbMomentumBound(attacker, arena.state(s.robot).kin, limb, s.attack_direction_W,
+                                     arena.servo(s.robot).limit_rad_s())
+              .bound_kg_m_s;
       s.body_momentum_kg_m_s = mine.body_momentum_W.dot(s.attack_direction_W);
       break;
     }

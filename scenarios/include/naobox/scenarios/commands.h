@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <exception>
 #include <iosfwd>
 #include <optional>
@@ -26,6 +27,18 @@ struct ModelCommandOptions {
   bool json = false;
 };
 int RunModelCommand(const ModelCommandOptions& options, std::ostream& out, std::ostream& err);
+
+// naobox bound: the limb's momentum bound under the joint-speed limits,
+// maximised over its configurations (planner/momentum_bound.h).
+struct BoundCommandOptions {
+  std::string urdf_path;
+  std::string limb = "RArm";
+  std::string direction = "x";  // x, -y, ... or "a,b,c", root frame
+  int samples = 4096;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+int RunBoundCommand(const BoundCommandOptions& options, std::ostream& out, std::ostream& err);
 
 struct RunOptions;
 struct ScenarioOverride;
@@ -82,6 +95,7 @@ int RunTableCommand(const TableCommandOptions& options, std::ostream& out, std::
 // with matplotlib; 1: the plots failed (a write error).
 struct PlotCommandOptions {
   std::string run_dir;
+  bool force = false;  // a folder naobox did not write (as naobox run --force)
 };
 int RunPlotCommand(const PlotCommandOptions& options, std::ostream& out, std::ostream& err);
 

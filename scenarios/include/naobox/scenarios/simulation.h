@@ -42,6 +42,9 @@ struct StrikeRecord {
   double t_contact_s = 0.0;
   double fist_speed_m_s = 0.0;
   double limb_momentum_kg_m_s = 0.0;  // sum m v of the limb along the attack direction
+  // The most the limb could carry along it under the joint-speed limits, at
+  // its configuration at the end of the first contact step (planner/momentum_bound.h).
+  double limb_momentum_bound_kg_m_s = 0.0;
   // What the opponent received from that contact episode (the ledger's hit,
   // signed so that it is the impulse on the opponent): the whole episode,
   // and its impact and push phases (docs/measurements.md).
