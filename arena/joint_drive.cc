@@ -145,11 +145,14 @@ btScalar DriveSolver::SweepDrives() {
   const int rows = m_multiBodyNonContactConstraints.size();
   for (int j = 0; j < rows; ++j) {
     btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[j];
-    const auto* drive = static_cast<const JointDriveConstraint*>(c.m_orgConstraint);
-    if (c.m_orgConstraint == nullptr ||
-        std::find(drives_.begin(), drives_.end(), drive) == drives_.end()) {
-      continue;
-    }
+    // The rows of other constraints (a joint-limit row, say) are the base
+    // solver's: ours are found by address, before any cast.
+    if (c.m_orgConstraint == nullptr) continue;
+    const auto found = std::find_if(drives_.begin(), drives_.end(), [&](const JointDriveConstraint* d) {
+      return static_cast<const btMultiBodyConstraint*>(d) == c.m_orgConstraint;
+    });
+    if (found == drives_.end()) continue;
+    const JointDriveConstraint* drive = *found;
     if (!(c.m_jacDiagABInv > 0)) continue;
     const int ndof = c.m_multiBodyA->getNumDofs() + 6;
     // The joint's speed now: predicted, plus what every row applied so far.
