@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -367,7 +368,19 @@ void Renderer::Impl::Create() {
   // 25 ms instead of 11 ms of CPU per 640x480 frame). Keeping up to 64 MB of
   // freed heap is process-wide but harmless.
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  // Setting the trim threshold also freezes glibc's mmap threshold at 128 KB
+  // (mallopt(3)), so every frame-sized buffer (the PNG encoder's, a few
+  // hundred KB to a few MB) would be a fresh mmap, page-faulted in and
+  // unmapped again; 32 MB is glibc's largest.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
+  // llvmpipe rasterises on LP_NUM_THREADS threads (default: one per core),
+  // read once per process when the first context creates its screen. On two
+  // cores shared with the PNG encoder (and the physics) its threads only wait
+  // for one another: drawing on the calling thread and encoding on the other
+  // core measured 3.8 against 5.7 ms per pipelined 640x480 frame (loaded
+  // machine). A value the user set is kept.
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   const bool msaa = options.msaa_samples > 1;
   // Without MSAA the OSMesa framebuffer itself needs depth and stencil.
   const int attributes[] = {OSMESA_FORMAT,

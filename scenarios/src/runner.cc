@@ -15,6 +15,7 @@
 #include "naobox/input/input_file.h"
 #include "naobox/input/utf8.h"
 #include "naobox/render/camera.h"
+#include "naobox/render/frame_pipeline.h"
 #include "naobox/render/png_writer.h"
 #include "naobox/render/renderer.h"
 #include "naobox/robots/kinematics.h"
@@ -155,8 +156,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   }
 
   std::string failure;  // non-empty: the run failed, and why
-  std::unique_ptr<render::Renderer> renderer;
-  std::unique_ptr<render::PngSequenceWriter> writer;
+  // Frames are drawn and encoded on the pipeline's workers while the physics steps on.
+  std::unique_ptr<render::FramePipeline> writer;
   const fs::path frames_dir = result.out_dir / "frames";
   try {
     if (out.frames) {
@@ -164,8 +165,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       ro.width = out.width;
       ro.height = out.height;
       ro.camera = *render::ParseCameraPreset(out.camera);
-      renderer = std::make_unique<render::Renderer>(ro);
-      writer = std::make_unique<render::PngSequenceWriter>(folder->Staged("frames"));
+      writer = std::make_unique<render::FramePipeline>(ro, folder->Staged("frames"));
     }
   } catch (const std::exception& e) {
     failure = std::string("renderer: ") + e.what();
@@ -208,7 +208,6 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
   const double half_step = 0.5 * scenario.physics.step_s;
   double physics_s = 0.0, render_s = 0.0, encode_s = 0.0;
   const auto wall_start = Clock::now();
-  render::Image image;
   try {
     while (failure.empty() && !sim->done()) {
       if (options.stop_signal != nullptr && *options.stop_signal != 0) {
@@ -230,12 +229,10 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       // Frame k shows the state at t = k / fps.
       while (result.frames < total_frames &&
              a.time_s() + half_step >= static_cast<double>(result.frames + 1) / out.fps) {
+        // encode_s: the physics thread's time building and handing off scenes.
         const auto t1 = Clock::now();
-        renderer->Render(BuildScene(a, scenario.name), &image);
-        const auto t2 = Clock::now();
-        image = writer->Write(std::move(image));
-        encode_s += Seconds(Clock::now() - t2);
-        render_s += Seconds(t2 - t1);
+        writer->Submit(BuildScene(a, scenario.name));
+        encode_s += Seconds(Clock::now() - t1);
         ++result.frames;
       }
       progress.Update(a.time_s(), result.frames);
@@ -246,6 +243,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, std::
       const auto t3 = Clock::now();
       writer->Finish();
       encode_s += Seconds(Clock::now() - t3);
+      render_s = writer->render_seconds();  // on the pipeline's worker
     }
     if (timeseries) timeseries->Close();
   } catch (const std::exception& e) {

@@ -118,7 +118,8 @@ void BM_Sequential(benchmark::State& state) {
   SetFps(state);
 }
 
-// What `naobox run` does: each frame is drawn while the previous one encodes.
+// Each frame is drawn while the previous one encodes. (`naobox run` also
+// draws off its own thread, in FramePipeline, so that the physics goes on.)
 void BM_Pipelined(benchmark::State& state) {
   Renderer renderer(Options(state, /*profile=*/false));
   Scene scene = testing::MakeTwoRobotScene();

@@ -94,16 +94,22 @@ TEST(PngWriterTest, EncodingIsDeterministicAndOptionsRoundTrip) {
   EXPECT_EQ(EncodePng(image), EncodePng(image));
   TempDir dir("options");
   for (const PngOptions& options :
-       {PngOptions{}, PngOptions{6, false, false}, PngOptions{1, true, true}}) {
+       {PngOptions{}, PngOptions{PngCompressor::kFpng, 1, true, true},
+        PngOptions{PngCompressor::kLibpng, 6, false, false},
+        PngOptions{PngCompressor::kLibpng, 1, true, true}}) {
+    EXPECT_EQ(EncodePng(image, options), EncodePng(image, options));
     const fs::path path = dir.path() / "image.png";
     WritePng(path, image, options);
-    EXPECT_TRUE(ReadPng(path).pixels == image.pixels) << "level " << options.zlib_level;
+    EXPECT_TRUE(ReadPng(path).pixels == image.pixels)
+        << (options.compressor == PngCompressor::kFpng ? "fpng" : "libpng") << " level "
+        << options.zlib_level << " alpha " << options.keep_alpha;
   }
 }
 
 TEST(PngWriterTest, BadImagesAndOptionsThrow) {
   EXPECT_THROW(EncodePng(Image{}), std::runtime_error);
   PngOptions bad;
+  bad.compressor = PngCompressor::kLibpng;
   bad.zlib_level = 12;
   EXPECT_THROW(EncodePng(Gradient(8, 8, 0), bad), std::runtime_error);
 }

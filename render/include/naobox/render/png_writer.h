@@ -12,11 +12,24 @@
 
 namespace naobox::render {
 
+// How the pixels are compressed. Both write standard PNGs that any decoder
+// reads back to the same pixels.
+enum class PngCompressor {
+  // fpng (render/third_party/fpng): a deflate coder specialised for 24/32-bit
+  // pixels with the UP filter and fixed Huffman tables. A 640x480 frame
+  // encodes in ~0.5 ms against ~2.5 ms for libpng at zlib level 1, and comes
+  // out ~14% larger (53 against 47 kB).
+  kFpng,
+  // libpng with zlib_level and filter_sub below.
+  kLibpng,
+};
+
 struct PngOptions {
-  // zlib level 0..9. Level 1 with the SUB filter measured ~3x faster than
-  // libpng's defaults for a rendered frame, at a similar size.
+  PngCompressor compressor = PngCompressor::kFpng;
+  // kLibpng only: zlib level 0..9. Level 1 with the SUB filter measured ~3x
+  // faster than libpng's defaults for a rendered frame, at a similar size.
   int zlib_level = 1;
-  // true: PNG_FILTER_SUB on every row; false: libpng's adaptive filter choice.
+  // kLibpng only. true: PNG_FILTER_SUB on every row; false: libpng's adaptive filter choice.
   bool filter_sub = true;
   // false: write RGB and drop the (opaque) alpha channel, a quarter less to compress.
   bool keep_alpha = false;
