@@ -6,7 +6,8 @@
 # The commands, each command's options and the camera names come from the
 # program itself (the hidden `naobox names commands|options COMMAND|cameras`),
 # so that they cannot fall out of step with it. What is known here is only
-# which arguments are files: YAML scenarios, URDF models, folders.
+# which arguments are files (YAML scenarios, URDF models, folders) and that
+# run -j takes a number of runs, up to the cores.
 # tests/scenarios/completion_test.sh checks it.
 
 # The program being completed, as typed ("naobox", "build/naobox"), asked for
@@ -82,6 +83,7 @@ _naobox() {
     case $prev in
       --camera) _naobox_add -W "$(_naobox_names "$program" cameras)" -- "$cur" ;;
       --out | --dir) _naobox_folders "$cur" ;;
+      -j | --jobs) _naobox_add -W "$(seq 1 "$(nproc 2>/dev/null || echo 1)")" -- "$cur" ;;  # runs at once: up to the cores
       *) ;;  # a number, a size, PATH=VALUE: nothing to offer
     esac
     return 0

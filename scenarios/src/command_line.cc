@@ -60,6 +60,7 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   app.footer(
       "Examples:\n"
       "  naobox run scenarios/default.yaml             # frames and report into out/default/\n"
+      "  naobox run scenarios/stand.yaml scenarios/guard.yaml -j 2   # two at once: out/stand/, out/guard/\n"
       "  naobox run scenarios/stand.yaml --no-frames   # physics only\n"
       "  naobox run scenarios/guard.yaml --set duration_s=2.5 --set robots.distance_m=0.28\n"
       "  naobox validate scenarios/table1/straight.yaml\n"
@@ -92,18 +93,26 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   bound->footer("Example:\n  naobox bound robots/nao/nao.urdf --limb RArm --direction x --json");
 
   RunCommandOptions run_options;
+  std::vector<std::string> run_paths;
   int fps = 0;
+  int jobs = 1;
   CLI::App* run =
       app.add_subcommand("run",
-                         "Run a scenario headless: writes DIR/report.json, DIR/timeseries.csv, "
+                         "Run scenarios headless: each writes DIR/report.json, DIR/timeseries.csv, "
                          "DIR/frames/frame_000001.png ..., DIR/replay.html (the fight in a browser), "
-                         "DIR/plots/ and DIR/contact_sheet.png (DIR defaults to out/<scenario name>).");
-  run->add_option("SCENARIO", run_options.scenario_path, "scenario YAML file")->required();
+                         "DIR/plots/ and DIR/contact_sheet.png (DIR defaults to out/<scenario name>). "
+                         "Several scenarios are all checked before any runs, then run in processes of "
+                         "their own, -j at a time, their lines prefixed [name]; the status is the worst of theirs.");
+  run->add_option("SCENARIO", run_paths, "scenario YAML files (several: each into a folder named after it)")
+      ->required();
   std::string run_seed;
   run->add_option("--set", run_options.sets, kSetHelp)->type_name("PATH=VALUE")->allow_extra_args(false);
   CLI::Option* run_seed_option = run->add_option("--seed", run_seed, kSeedHelp)->type_name("N");
   run->add_option("--out", run_options.out_dir,
-                  "output folder (default out/<scenario name>): new, empty, or one naobox wrote");
+                  "output folder (default out/<scenario name>): new, empty, or one naobox wrote; "
+                  "with several scenarios, DIR/<scenario name> for each");
+  run->add_option(
+      "-j,--jobs", jobs, "with several scenarios, how many run at once (default 1; e.g. -j $(nproc))")->type_name("N");
   run->add_flag("--force", run_options.force,
                 "write into a folder that holds other files too (only naobox's own earlier "
                 "outputs there are removed)");
@@ -127,6 +136,7 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
       "Examples:\n"
       "  naobox run scenarios/default.yaml\n"
       "  naobox run scenarios/stand.yaml --no-frames --out /tmp/stand\n"
+      "  naobox run scenarios/*.yaml -j $(nproc) --no-frames --out /tmp/all   # /tmp/all/<name>/ each\n"
       "  naobox run scenarios/default.yaml --camera orbit --size 1280x720 --video\n"
       "  naobox run scenarios/guard.yaml --set physics.step_s=0.0005 --set output.frames=false\n"
       "  naobox run scenarios/default.yaml --seed 7 --set start_jitter.distance_m=0.01 --no-frames");
@@ -227,6 +237,12 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   if (validate_seed_option->count() > 0) validate_options.seed = validate_seed;
   run_options.stop_signal = context.stop_signal;
   run_options.progress = context.progress;
+  if (run->parsed() && jobs < 1) {
+    err << "naobox run: error: -j: must be 1 or more runs at once, got " << jobs << "\n";
+    return kExitBadInput;
+  }
+  if (run_paths.size() == 1) run_options.scenario_path = run_paths.front();
+  BatchRunOptions batch_options{run_paths, run_options, jobs, context.program};
 
   if (!context.execute) {
     std::vector<ScenarioOverride> overrides;
@@ -250,6 +266,7 @@ int RunCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
   try {
     if (model->parsed()) return RunModelCommand(model_options, out, err);
     if (bound->parsed()) return RunBoundCommand(bound_options, out, err);
+    if (run->parsed() && run_paths.size() > 1) return RunBatchCommand(batch_options, out, err);
     if (run->parsed()) return RunRunCommand(run_options, out, err);
     if (validate->parsed()) return RunValidateCommand(validate_options, out, err);
     if (table->parsed()) return RunTableCommand(table_options, out, err);

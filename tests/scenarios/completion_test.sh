@@ -80,6 +80,9 @@ expect "" "$naobox" run scenario.yaml --fps ""
 expect "" "$naobox" run scenario.yaml --seed ""
 expect "" "$naobox" run scenario.yaml --set ""
 expect "" "$naobox" run scenario.yaml --set physics.step_s = ""
+# Runs at once: 1 up to the cores.
+expect "$(seq 1 "$(nproc)" | sort | tr '\n' ' ' | sed 's/ $//')" "$naobox" run a.yaml b.yaml -j ""
+expect "$(seq 1 "$(nproc)" | grep '^1' | sort | tr '\n' ' ' | sed 's/ $//')" "$naobox" run a.yaml b.yaml --jobs 1
 
 # Files: scenarios for run and validate, models for model, folders for --out.
 mkdir -p "$tmp/files/sub folder" && cd "$tmp/files" || exit 1
@@ -87,6 +90,7 @@ touch fight.yaml other.yml robot.urdf notes.txt
 expect "fight.yaml other.yml sub folder" "$naobox" run ""
 expect "fight.yaml" "$naobox" validate f
 expect "fight.yaml other.yml sub folder" "$naobox" validate fight.yaml ""
+expect "fight.yaml other.yml sub folder" "$naobox" run fight.yaml -j 2 ""  # several scenarios
 expect "robot.urdf sub folder" "$naobox" model ""
 expect "sub folder" "$naobox" run fight.yaml --out ""
 expect "sub folder" "$naobox" table --dir ""

@@ -75,6 +75,20 @@ struct RunCommandOptions {
 bool ToRunOptions(const RunCommandOptions& options, RunOptions* run, std::string* error);
 int RunRunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err);
 
+// naobox run A.yaml B.yaml ... -j N (batch_run.cc): every scenario is checked
+// first, and nothing runs if one is bad or two share a name (exit 2). Then
+// each runs in a naobox process of its own, up to `jobs` at once, into
+// <out>/<scenario name>/ (<out>: --out, default out/); their output lines are
+// passed on whole, each prefixed "[name] ". The status is 0 when every run
+// succeeded, else the highest of theirs; a closing line names the failed.
+struct BatchRunOptions {
+  std::vector<std::string> scenario_paths;
+  RunCommandOptions run;  // its scenario_path unused; out_dir holds the runs' folders
+  int jobs = 1;           // runs at once, 1 or more
+  std::string program;    // the naobox executable the runs use (CommandLineContext::program)
+};
+int RunBatchCommand(const BatchRunOptions& options, std::ostream& out, std::ostream& err);
+
 struct ValidateCommandOptions {
   std::vector<std::string> scenario_paths;  // each checked; the status is the worst
   bool quiet = false;
@@ -103,6 +117,11 @@ int RunPlotCommand(const PlotCommandOptions& options, std::ostream& out, std::os
 struct CommandLineContext {
   const std::atomic<int>* stop_signal = nullptr;  // for `naobox run`
   bool progress = false;  // stderr is a terminal: `naobox run` shows a progress line
+  // The naobox executable, which `naobox run` with several scenarios starts
+  // once per scenario. The default is this process's own program: right for
+  // naobox itself (and immune to a rebuild during the runs); a test that
+  // calls RunCommandLine with several scenarios names the real naobox.
+  std::string program = "/proc/self/exe";
   // false: stop after parsing and the checks that need no file (the
   // command-line fuzzer); 0 is then returned for a command line that would run.
   bool execute = true;
