@@ -6,6 +6,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include "naobox/bullet/shapes.h"
+#include "naobox/planner/primitive_distance.h"
 
 namespace naobox::planner {
 namespace {
@@ -38,10 +39,55 @@ struct PairCollector : btCollisionWorld::ContactResultCallback {
   std::vector<LinkContact>* out_;
 };
 
+// A link's shapes in world, and a sphere holding them all (the broad phase).
+struct PlacedLink {
+  int link = -1;
+  std::vector<robots::Shape> shapes;  // in the link's frame
+  std::vector<WorldPrimitive> placed;
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+
+  void Place(const Eigen::Isometry3d& X_WL) {
+    placed.resize(shapes.size());
+    for (size_t k = 0; k < shapes.size(); ++k) placed[k] = WorldPrimitive::Place(shapes[k], X_WL * shapes[k].X_LS);
+    center_W = placed.front().center_W;
+    radius_m = 0.0;
+    for (const WorldPrimitive& p : placed) {
+      radius_m = std::max(radius_m, (p.center_W - center_W).norm() + p.bounding_radius_m);
+    }
+  }
+};
+
+// A lower bound on the distance between two links: the bounding spheres'
+// gap when that exceeds `cutoff_m`, else the closest pair of primitives'.
+double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double cutoff_m) {
+  const double spheres = (a.center_W - b.center_W).norm() - a.radius_m - b.radius_m;
+  if (spheres > cutoff_m) return spheres;
+  double best = std::numeric_limits<double>::infinity();
+  for (const WorldPrimitive& pa : a.placed) {
+    for (const WorldPrimitive& pb : b.placed) best = std::min(best, DistanceLowerBound(pa, pb));
+  }
+  return std::max(best, spheres);
+}
+
+// The slack of FirstTouchedExcept is only worked out exactly for links this
+// close (m); farther ones get the bounding spheres' gap, which is plenty.
+constexpr double kSlackHorizon_m = 0.03;
+
+// Bullet's default pools (4096 manifolds and algorithms, some megabytes to
+// clear) cost more to set up than a plan's queries: a scene holds a few at a
+// time, and the pools fall back to the heap when full.
+btDefaultCollisionConstructionInfo SmallPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 32;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 32;
+  return info;
+}
+
 }  // namespace
 
 struct CollisionScene::Impl {
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{SmallPools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
@@ -53,25 +99,55 @@ struct CollisionScene::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> moving_objects;
   std::vector<std::unique_ptr<btCollisionObject>> fixed_objects;
   std::vector<btVector3> fixed_min, fixed_max;  // world AABBs of the fixed links
+  // The same links as analytic primitives, in the same order.
+  std::vector<PlacedLink> moving_placed, fixed_placed;
 
+  // Whether Bullet could report moving object i and fixed object j within
+  // max_distance_m: the analytic screen.
+  bool MayBeWithin(size_t i, size_t j, double max_distance_m) const {
+    const double cutoff = max_distance_m + kBulletScreenMargin_m;
+    return LinkDistanceLowerBound(moving_placed[i], fixed_placed[j], cutoff) <= cutoff;
+  }
+
+  // Bullet's contacts of one pair within max_distance_m, appended to out.
   // contactTest's broadphase query does not widen the AABBs by the distance
   // threshold, so pairs are screened here (AABBs grown by the threshold) and
   // tested one by one with contactPairTest.
-  void Query(double max_distance_m, std::vector<LinkContact>* out) {
+  void PairQuery(size_t i, size_t j, double max_distance_m, std::vector<LinkContact>* out) {
     const btVector3 grow(std::max(0.0, max_distance_m), std::max(0.0, max_distance_m),
                          std::max(0.0, max_distance_m));
+    btCollisionObject* moving_object = moving_objects[i].get();
+    btVector3 min_a, max_a;
+    moving_object->getCollisionShape()->getAabb(moving_object->getWorldTransform(), min_a, max_a);
+    min_a -= grow;
+    max_a += grow;
+    if (!TestAabbAgainstAabb2(min_a, max_a, fixed_min[j], fixed_max[j])) return;
+    PairCollector collector(moving_links[i], max_distance_m, out);
+    world.contactPairTest(moving_object, fixed_objects[j].get(), collector);
+  }
+
+  void Query(double max_distance_m, std::vector<LinkContact>* out) {
     for (size_t i = 0; i < moving_objects.size(); ++i) {
-      btCollisionObject* moving_object = moving_objects[i].get();
-      btVector3 min_a, max_a;
-      moving_object->getCollisionShape()->getAabb(moving_object->getWorldTransform(), min_a, max_a);
-      min_a -= grow;
-      max_a += grow;
-      PairCollector collector(moving_links[i], max_distance_m, out);
       for (size_t j = 0; j < fixed_objects.size(); ++j) {
-        if (!TestAabbAgainstAabb2(min_a, max_a, fixed_min[j], fixed_max[j])) continue;
-        world.contactPairTest(moving_object, fixed_objects[j].get(), collector);
+        if (MayBeWithin(i, j, max_distance_m)) PairQuery(i, j, max_distance_m, out);
       }
     }
+  }
+
+  // Whether Bullet puts moving object i and fixed object j within max_distance_m.
+  bool PairWithin(size_t i, size_t j, double max_distance_m, std::vector<LinkContact>* scratch) {
+    if (!MayBeWithin(i, j, max_distance_m)) return false;
+    scratch->clear();
+    PairQuery(i, j, max_distance_m, scratch);
+    return !scratch->empty();
+  }
+
+  // Index of fixed object for `link`, or -1.
+  int FixedIndex(int link) const {
+    for (size_t j = 0; j < fixed_placed.size(); ++j) {
+      if (fixed_placed[j].link == link) return static_cast<int>(j);
+    }
+    return -1;
   }
 };
 
@@ -88,6 +164,11 @@ CollisionScene::CollisionScene(const robots::RobotModel& moving, std::vector<int
     object->setUserIndex(-1);
     impl_->moving_links.push_back(link);
     impl_->moving_objects.push_back(std::move(object));
+    PlacedLink placed;
+    placed.link = link;
+    placed.shapes = moving.link(link).collisions;
+    placed.Place(Eigen::Isometry3d::Identity());
+    impl_->moving_placed.push_back(std::move(placed));
   }
   robots::Kinematics kin;
   robots::ForwardKinematics(fixed, X_WF, q_fixed, &kin);
@@ -103,6 +184,11 @@ CollisionScene::CollisionScene(const robots::RobotModel& moving, std::vector<int
     impl_->fixed_min.push_back(lo);
     impl_->fixed_max.push_back(hi);
     impl_->fixed_objects.push_back(std::move(object));
+    PlacedLink placed;
+    placed.link = static_cast<int>(link);
+    placed.shapes = fixed.link(static_cast<int>(link)).collisions;
+    placed.Place(kin.X_WL[link]);
+    impl_->fixed_placed.push_back(std::move(placed));
   }
 }
 
@@ -112,6 +198,7 @@ void CollisionScene::SetMoving(const robots::Kinematics& kin) {
   for (size_t i = 0; i < impl_->moving_objects.size(); ++i) {
     const auto link = static_cast<size_t>(impl_->moving_links[i]);
     impl_->moving_objects[i]->setWorldTransform(bullet::ToBt(kin.X_WL[link]));
+    impl_->moving_placed[i].Place(kin.X_WL[link]);
   }
 }
 
@@ -133,25 +220,63 @@ std::vector<LinkContact> CollisionScene::Contacts(double max_distance_m) const {
 }
 
 bool CollisionScene::Touches(int fixed_link) const {
-  for (const LinkContact& c : Contacts()) {
-    if (c.fixed_link == fixed_link) return true;
+  const int j = impl_->FixedIndex(fixed_link);
+  if (j < 0) return false;
+  std::vector<LinkContact> scratch;
+  for (size_t i = 0; i < impl_->moving_objects.size(); ++i) {
+    if (impl_->PairWithin(i, static_cast<size_t>(j), kTouchDistance_m, &scratch)) return true;
   }
   return false;
 }
 
 int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double within_m) const {
-  int first = -1;
-  for (const LinkContact& c : Contacts(within_m)) {
-    if (std::find(except.begin(), except.end(), c.fixed_link) != except.end()) continue;
-    if (first < 0 || c.fixed_link < first) first = c.fixed_link;
+  return FirstTouchedExcept(except, within_m, nullptr);
+}
+
+int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double within_m,
+                                       std::vector<double>* slack_m) const {
+  const size_t n = impl_->moving_objects.size();
+  if (slack_m) slack_m->assign(n, std::numeric_limits<double>::infinity());
+  const double cutoff = within_m + kBulletScreenMargin_m;
+  std::vector<LinkContact> scratch;
+  // Fixed objects are in link order: the first touched one is the answer.
+  for (size_t j = 0; j < impl_->fixed_objects.size(); ++j) {
+    const PlacedLink& fixed = impl_->fixed_placed[j];
+    if (std::find(except.begin(), except.end(), fixed.link) != except.end()) continue;
+    for (size_t i = 0; i < n; ++i) {
+      // The primitives are only worked out where they could lower the slack.
+      const double horizon =
+          slack_m ? cutoff + std::min(kSlackHorizon_m, (*slack_m)[i]) : cutoff;
+      const double bound = LinkDistanceLowerBound(impl_->moving_placed[i], fixed, horizon);
+      if (bound > cutoff) {
+        if (slack_m) (*slack_m)[i] = std::min((*slack_m)[i], bound - cutoff);
+        continue;
+      }
+      scratch.clear();
+      impl_->PairQuery(i, j, within_m, &scratch);
+      if (!scratch.empty()) return fixed.link;
+      if (slack_m) (*slack_m)[i] = 0.0;
+    }
   }
-  return first;
+  return -1;
 }
 
 double CollisionScene::Distance(int fixed_link, double max_distance_m) const {
+  return Distance(fixed_link, impl_->moving_links, max_distance_m);
+}
+
+double CollisionScene::Distance(int fixed_link, const std::vector<int>& from_links,
+                                double max_distance_m) const {
   double best = max_distance_m;
-  for (const LinkContact& c : Contacts(max_distance_m)) {
-    if (c.fixed_link == fixed_link) best = std::min(best, c.distance_m);
+  const int j = impl_->FixedIndex(fixed_link);
+  if (j < 0) return best;
+  std::vector<LinkContact> found;
+  for (size_t i = 0; i < impl_->moving_objects.size(); ++i) {
+    if (std::find(from_links.begin(), from_links.end(), impl_->moving_links[i]) == from_links.end()) continue;
+    if (!impl_->MayBeWithin(i, static_cast<size_t>(j), max_distance_m)) continue;
+    found.clear();
+    impl_->PairQuery(i, static_cast<size_t>(j), max_distance_m, &found);
+    for (const LinkContact& c : found) best = std::min(best, c.distance_m);
   }
   return best;
 }

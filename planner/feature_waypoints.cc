@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "naobox/planner/primitive_distance.h"
 #include "naobox/robots/kinematics.h"
 
 namespace naobox::planner {
@@ -41,21 +42,147 @@ JointMoveChecker::JointMoveChecker(const robots::RobotModel& moving, const Eigen
       allowed_(std::move(allowed_fixed_links)),
       resolution_rad_(resolution_rad),
       clearance_m_(clearance_m),
-      queries_(std::make_shared<long>(0)) {}
+      queries_(std::make_shared<long>(0)),
+      cleared_(std::make_shared<ClearRegions>()) {
+  std::vector<bool> posed(moving.links().size(), false);
+  for (int link : scene->moving_links()) {
+    // Reach from each joint up the chain: the link's shapes around its
+    // origin, plus the joint offsets between (a bound for every configuration).
+    double shapes = 0.0;
+    for (const robots::Shape& s : moving.link(link).collisions) {
+      shapes = std::max(shapes, s.X_LS.translation().norm() + WorldPrimitive::Place(s, s.X_LS).bounding_radius_m);
+    }
+    std::vector<Lever> levers;
+    double chain = 0.0;
+    for (int l = link; l > 0; l = moving.link(l).parent_link) {
+      posed[static_cast<size_t>(l)] = true;
+      const robots::Joint& j = moving.joint(moving.link(l).parent_joint);
+      if (j.dof >= 0) {
+        auto at = std::find(lever_dofs_.begin(), lever_dofs_.end(), j.dof);
+        if (at == lever_dofs_.end()) at = lever_dofs_.insert(lever_dofs_.end(), j.dof);
+        levers.push_back({j.dof, static_cast<int>(at - lever_dofs_.begin()), chain + shapes});
+      }
+      chain += j.X_PJ.translation().norm();
+    }
+    levers_.push_back(std::move(levers));
+  }
+  for (size_t l = 1; l < posed.size(); ++l) {
+    if (posed[l]) posed_links_.push_back(static_cast<int>(l));
+  }
+}
+
+// Regions of configurations known clear: around each centre (the lever
+// dofs' values), link i may move up to slack[i].
+struct JointMoveChecker::ClearRegions {
+  std::vector<double> centres;  // lever_dofs_.size() per region
+  std::vector<double> slack_m;  // levers_.size() per region
+  size_t count = 0;
+  size_t hint = 0;  // the region that cleared the latest sample
+};
+
+namespace {
+// Regions tested per sample beyond the hint: far fewer than a query costs.
+constexpr size_t kRegionsTried = 24;
+}  // namespace
+
+int JointMoveChecker::Cleared(const Eigen::VectorXd& q, const std::vector<double>& per_sample_m) const {
+  ClearRegions& c = *cleared_;
+  const size_t dofs = lever_dofs_.size(), links = levers_.size();
+  const size_t n = c.count;
+  if (n == 0) return -1;
+  // The further samples of this move that stay in region r (-1: q is not in it).
+  const auto inside = [&](size_t r) {
+    const double* centre = &c.centres[r * dofs];
+    const double* slack = &c.slack_m[r * links];
+    double further = INFINITY;
+    for (size_t i = 0; i < links; ++i) {
+      double moved = 0.0;
+      for (const Lever& lever : levers_[i]) moved += std::abs(q[lever.dof] - centre[lever.column]) * lever.reach_m;
+      const double left = slack[i] - (moved * (1.0 + 1e-9) + 1e-15);
+      if (left <= 0.0) return -1;
+      // Each sample moves link i at most per_sample_m[i] (the same weighted
+      // distance), so this many more stay inside.
+      further = std::min(further, left / per_sample_m[i]);
+    }
+    return static_cast<int>(std::min(further, 1e9));
+  };
+  // The hint, then the regions after it (made along the same moves), then
+  // the latest ones.
+  for (size_t k = 0; k < kRegionsTried && k < n; ++k) {
+    const size_t r = (c.hint + k) % n;
+    if (const int further = inside(r); further >= 0) {
+      c.hint = r;
+      return further;
+    }
+  }
+  for (size_t k = 0; k < kRegionsTried && k < n; ++k) {
+    const size_t r = n - 1 - k;
+    if (const int further = inside(r); further >= 0) {
+      c.hint = r;
+      return further;
+    }
+  }
+  return -1;
+}
+
+void JointMoveChecker::AddCleared(const Eigen::VectorXd& q, const std::vector<double>& slack_m) const {
+  for (double s : slack_m) {
+    if (!(s > 0.0)) return;  // a region of nothing
+  }
+  ClearRegions& c = *cleared_;
+  for (int dof : lever_dofs_) c.centres.push_back(q[dof]);
+  c.slack_m.insert(c.slack_m.end(), slack_m.begin(), slack_m.end());
+  ++c.count;
+}
 
 bool JointMoveChecker::operator()(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
   double largest = 0.0;
   for (Eigen::Index i = 0; i < from.size(); ++i) largest = std::max(largest, std::abs(to[i] - from[i]));
   const int intervals = std::max(1, static_cast<int>(std::ceil(largest / resolution_rad_ - 1e-9)));
-  robots::Kinematics kin;
-  for (int k = 0; k <= intervals; ++k) {
-    const double s = static_cast<double>(k) / intervals;
-    const Eigen::VectorXd q = from + s * (to - from);
-    robots::ForwardKinematics(*moving_, X_WB_, q, &kin);
-    scene_->SetMoving(kin);
-    ++*queries_;
-    if (scene_->FirstTouchedExcept(allowed_, clearance_m_) >= 0) return false;
+  // How far a point of each moving link can move between samples, inflated
+  // a little against rounding.
+  std::vector<double> per_sample_m(levers_.size(), 0.0);
+  for (size_t i = 0; i < levers_.size(); ++i) {
+    for (const Lever& lever : levers_[i]) per_sample_m[i] += std::abs(to[lever.dof] - from[lever.dof]) * lever.reach_m;
+    per_sample_m[i] = per_sample_m[i] / intervals * (1.0 + 1e-9) + 1e-15;
   }
+  robots::Kinematics kin;
+  kin.X_WL.resize(moving_->links().size());
+  kin.axis_W.resize(static_cast<size_t>(moving_->num_dofs()));
+  kin.p_WJ.resize(static_cast<size_t>(moving_->num_dofs()));
+  kin.X_WL[0] = X_WB_;
+  Eigen::VectorXd q(from.size());
+  std::vector<double> slack_m;
+  size_t start_hint = cleared_->hint;  // where this move's first sample was cleared
+  for (int k = 0; k <= intervals;) {
+    const double s = static_cast<double>(k) / intervals;
+    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = from[i] + s * (to[i] - from[i]);
+    if (const int further = Cleared(q, per_sample_m); further >= 0) {
+      if (k == 0) start_hint = cleared_->hint;
+      const int skip = std::min(further, intervals - k);
+      *queries_ += 1 + skip;
+      k += 1 + skip;
+      continue;
+    }
+    ++*queries_;
+    robots::ForwardKinematicsOfLinks(*moving_, q, posed_links_, &kin);
+    scene_->SetMoving(kin);
+    if (scene_->FirstTouchedExcept(allowed_, clearance_m_, &slack_m) >= 0) {
+      cleared_->hint = start_hint;
+      return false;
+    }
+    AddCleared(q, slack_m);
+    if (k == 0 && cleared_->count > 0) start_hint = cleared_->count - 1;
+    int skip = intervals - k;
+    for (size_t i = 0; i < slack_m.size(); ++i) {
+      const double samples = slack_m[i] / per_sample_m[i];
+      if (samples < skip) skip = static_cast<int>(samples);
+    }
+    *queries_ += skip;
+    k += 1 + skip;
+  }
+  // The next move likely starts where this one did (the same reference).
+  cleared_->hint = start_hint;
   return true;
 }
 

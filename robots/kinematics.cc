@@ -8,6 +8,21 @@ namespace {
 
 size_t At(int i) { return static_cast<size_t>(i); }
 
+// The pose of `link` (not the root) from its parent's, and its joint's axis
+// and origin: one code path for the whole-body and the partial update, so
+// that both give the same bits.
+void UpdateLinkPose(const RobotModel& model, const Eigen::VectorXd& q, int link, Kinematics* kin) {
+  const Joint& j = model.joint(model.link(link).parent_joint);
+  const Eigen::Isometry3d X_WJ = kin->X_WL[At(j.parent_link)] * j.X_PJ;
+  if (j.type == JointType::kRevolute) {
+    kin->X_WL[At(link)] = X_WJ * Eigen::AngleAxisd(q[j.dof], j.axis_J);
+    kin->axis_W[At(j.dof)] = X_WJ.linear() * j.axis_J;
+    kin->p_WJ[At(j.dof)] = X_WJ.translation();
+  } else {
+    kin->X_WL[At(link)] = X_WJ;
+  }
+}
+
 }  // namespace
 
 void ForwardKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB,
@@ -22,16 +37,13 @@ void ForwardKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB,
   kin->axis_W.resize(At(model.num_dofs()));
   kin->p_WJ.resize(At(model.num_dofs()));
   kin->X_WL[0] = X_WB;
-  for (size_t i = 1; i < links.size(); ++i) {
-    const Joint& j = model.joint(links[i].parent_joint);
-    const Eigen::Isometry3d X_WJ = kin->X_WL[At(j.parent_link)] * j.X_PJ;
-    if (j.type == JointType::kRevolute) {
-      kin->X_WL[i] = X_WJ * Eigen::AngleAxisd(q[j.dof], j.axis_J);
-      kin->axis_W[At(j.dof)] = X_WJ.linear() * j.axis_J;
-      kin->p_WJ[At(j.dof)] = X_WJ.translation();
-    } else {
-      kin->X_WL[i] = X_WJ;
-    }
+  for (size_t i = 1; i < links.size(); ++i) UpdateLinkPose(model, q, static_cast<int>(i), kin);
+}
+
+void ForwardKinematicsOfLinks(const RobotModel& model, const Eigen::VectorXd& q,
+                              std::span<const int> links, Kinematics* kin) {
+  for (int link : links) {
+    if (link > 0) UpdateLinkPose(model, q, link, kin);
   }
 }
 

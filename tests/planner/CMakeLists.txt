@@ -8,3 +8,8 @@ naobox_test(planner_test
 naobox_test(planner_physics_test
   SOURCES table1_physics_test.cc
   LIBS naobox::planner naobox::arena)
+
+# The analytic primitive distances against Bullet's GJK (Bullet in the test only).
+naobox_test(primitive_distance_test
+  SOURCES primitive_distance_test.cc
+  LIBS naobox::planner naobox::bullet_shapes)

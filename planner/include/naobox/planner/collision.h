@@ -19,6 +19,13 @@ namespace naobox::planner {
 // this: 0 means surface contact or penetration, as the physics' contact does.
 inline constexpr double kTouchDistance_m = 0.0;
 
+// Every answer is Bullet's, but Bullet is only asked about pairs of links
+// whose analytic lower bound on the distance (planner/primitive_distance.h)
+// is within the query distance plus this. Bullet's shapes lie inside the
+// solids (margins round corners inwards) and its GJK is accurate to ~1e-6 m
+// (tested), so a pair farther than that cannot be reported.
+inline constexpr double kBulletScreenMargin_m = 1e-4;
+
 struct LinkContact {
   int moving_link = -1;  // link of the moving robot
   int fixed_link = -1;   // link of the robot held in place
@@ -49,9 +56,17 @@ class CollisionScene {
   // The first fixed link (in link order) not in `except` that a moving link
   // touches, or comes closer to than within_m; -1 if none.
   int FirstTouchedExcept(const std::vector<int>& except, double within_m = kTouchDistance_m) const;
+  // The same; when it returns -1 and `slack_m` is given, (*slack_m)[i] is
+  // how far moving link i (moving_links() order) can still move, by any
+  // path, before it could come within within_m of a fixed link not in
+  // `except`: a lower bound, 0 when only Bullet could tell.
+  int FirstTouchedExcept(const std::vector<int>& except, double within_m,
+                         std::vector<double>* slack_m) const;
   // Smallest signed distance from the moving links to `fixed_link`, or
   // max_distance_m when farther than that.
   double Distance(int fixed_link, double max_distance_m) const;
+  // The same from only the moving links in `from_links`.
+  double Distance(int fixed_link, const std::vector<int>& from_links, double max_distance_m) const;
 
   const std::vector<int>& moving_links() const;
 

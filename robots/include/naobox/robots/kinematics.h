@@ -7,6 +7,7 @@
 // or the torso is the fixed reference).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,14 @@ struct Kinematics {
 // Fills kin for configuration q (size num_dofs) with the root at X_WB.
 void ForwardKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB,
                        const Eigen::VectorXd& q, Kinematics* kin);
+
+// Recomputes only `links` (and their joints' axes and origins) for q, each
+// from its parent's pose, which must already be valid: list parents first
+// (e.g. a Limb::links, which is in depth-first order). Gives the same values
+// as ForwardKinematics when only these links' joints changed; the root (0) is
+// skipped. For planners that move one limb many times.
+void ForwardKinematicsOfLinks(const RobotModel& model, const Eigen::VectorXd& q,
+                              std::span<const int> links, Kinematics* kin);
 
 // Convenience: a Kinematics for q with the root at the world origin.
 Kinematics ForwardKinematics(const RobotModel& model, const Eigen::VectorXd& q);
