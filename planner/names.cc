@@ -35,8 +35,10 @@ std::vector<std::string> Names(const std::array<std::pair<std::string_view, E>, 
 
 constexpr std::array<std::pair<std::string_view, Target>, 2> kTargets{
     {{"head", Target::kHead}, {"torso", Target::kTorso}}};
-constexpr std::array<std::pair<std::string_view, PathPlanner>, 2> kPlanners{
-    {{"straight", PathPlanner::kStraight}, {"potential_field", PathPlanner::kPotentialField}}};
+constexpr std::array<std::pair<std::string_view, PathPlanner>, 3> kPlanners{
+    {{"straight", PathPlanner::kStraight},
+     {"potential_field", PathPlanner::kPotentialField},
+     {"swing", PathPlanner::kSwing}}};
 constexpr std::array<std::pair<std::string_view, Timing>, 2> kTimings{
     {{"none", Timing::kNone}, {"bezier", Timing::kBezier}}};
 constexpr std::array<std::pair<std::string_view, CurveType>, 2> kCurves{

@@ -211,6 +211,10 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
     plan.status = PlanStatus::kReachedTarget;
     return plan;
   }
+  if (request.planner == PathPlanner::kSwing) {
+    PlanSwing(attacker, X_WB, q_start, opponent, request, &plan);
+    return plan;
+  }
 
   CollisionScene scene(attacker, plan.limb_links, defender, opponent.X_WB, opponent.q);
   scene.SetMoving(kin);

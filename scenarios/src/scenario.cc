@@ -285,6 +285,10 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
     planner::ParsePlanner(r.Choice(node["planner"], field + ".planner", "planner", PlannerNames()), &request->planner);
   }
   if (node["timing"]) planner::ParseTiming(r.Choice(node["timing"], field + ".timing", "timing", TimingNames()), &request->timing);
+  if (node["timing"] && request->planner == planner::PathPlanner::kSwing) {
+    r.Fail(node["timing"], field + ".timing",
+           "is not used by planner swing, which moves every joint at its speed limit: leave timing out");
+  }
   if (node["retract"]) request->retract = r.Bool(node["retract"], field + ".retract");
 }
 

@@ -37,7 +37,9 @@ void Name(const planner::PunchRequest& request, StrikeRecord* record) {
   record->limb = robots::LimbName(request.limb);
   record->target = planner::TargetName(request.target);
   record->planner = planner::PathPlannerName(request.planner);
-  record->timing = planner::TimingName(request.timing);
+  // A swing's timing is its own (every joint at its limit): `timing` is not used.
+  record->timing = request.planner == planner::PathPlanner::kSwing ? "speed_limit"
+                                                                    : std::string(planner::TimingName(request.timing));
 }
 
 // Ticks from a punch's start to the sample nearest its first-contact

@@ -15,6 +15,7 @@
 
 #include "naobox/planner/ik.h"
 #include "naobox/planner/potential_field.h"
+#include "naobox/planner/swing.h"
 #include "naobox/planner/timing.h"
 #include "naobox/robots/robot_model.h"
 #include "naobox/robots/trajectory.h"
@@ -28,6 +29,7 @@ enum class Target {
 enum class PathPlanner {
   kStraight,        // eqs. 4-10: straight Cartesian steps towards the target centroid
   kPotentialField,  // eqs. 11-13: the same depth step, lateral steps from the field
+  kSwing,           // every joint at its speed limit through a momentum-chosen posture (swing.h)
 };
 enum class Timing {
   kNone,    // one raw waypoint per servo tick (the report's unaccelerated punches)
@@ -88,6 +90,9 @@ struct PunchRequest {
   // strike ends, and the limb does not lean on the opponent. false: the limb
   // holds where the strike ended.
   bool retract = true;
+
+  // The swing planner's own settings (its timing is its own: at the limits).
+  SwingDef swing;
 
   // Servo (the report's 10 degrees per 20 ms).
   double tick_s = 0.02;
@@ -154,6 +159,13 @@ struct PunchPlan {
   Eigen::Vector3d target_point_W = Eigen::Vector3d::Zero();       // the target centroid
   Eigen::Vector3d contact_point_W = Eigen::Vector3d::Zero();      // striking point at the last raw waypoint
 
+  // Swing plans: the posture's score, the momentum along the attack
+  // direction of the joints still driving SwingDef::drive_margin_s after the
+  // first touch (base still), and the bound there (kg m/s); 0 for the other
+  // planners.
+  double swing_momentum_kg_m_s = 0.0;
+  double swing_bound_kg_m_s = 0.0;
+
   bool ok() const { return status == PlanStatus::kReachedTarget || status == PlanStatus::kBlocked; }
   double duration_s() const { return trajectory.duration_s(); }
 };
@@ -191,7 +203,7 @@ std::string_view TargetName(Target target);
 std::string_view PathPlannerName(PathPlanner planner);
 std::string_view TimingName(Timing timing);
 bool ParseTarget(std::string_view name, Target* target);          // "head", "torso"
-bool ParsePlanner(std::string_view name, PathPlanner* planner);   // "straight", "potential_field"
+bool ParsePlanner(std::string_view name, PathPlanner* planner);   // "straight", "potential_field", "swing"
 bool ParseTiming(std::string_view name, Timing* timing);          // "none", "bezier"
 bool ParseCurveType(std::string_view name, CurveType* type);      // "A", "B"
 const std::vector<std::string>& TargetNames();
