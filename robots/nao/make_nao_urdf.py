@@ -115,7 +115,7 @@ w("  l_sole/r_sole are the sole frames. Frames without <inertial> are massless."
 w("  Drives: <dynamics> friction and damping, and one <transmission> per joint (gear ratio from the")
 w("  NAO6 datasheet, rotor inertia in Drake's drake:rotor_inertia): estimates, see make_nao_urdf.py.")
 w("-->")
-w('<robot name="nao">')
+w('<robot name="nao" xmlns:drake="http://drake.mit.edu">')
 for role, rgba in (("shell", "0.85 0.85 0.85 1"), ("joint", "0.45 0.45 0.45 1"), ("fist", "0.25 0.25 0.25 1")):
     w(f'  <material name="{role}"><color rgba="{rgba}"/></material>')
 

@@ -20,7 +20,7 @@
   Drives: <dynamics> friction and damping, and one <transmission> per joint (gear ratio from the
   NAO6 datasheet, rotor inertia in Drake's drake:rotor_inertia): estimates, see make_nao_urdf.py.
 -->
-<robot name="nao">
+<robot name="nao" xmlns:drake="http://drake.mit.edu">
   <material name="shell"><color rgba="0.85 0.85 0.85 1"/></material>
   <material name="joint"><color rgba="0.45 0.45 0.45 1"/></material>
   <material name="fist"><color rgba="0.25 0.25 0.25 1"/></material>

@@ -80,10 +80,10 @@ inline std::vector<BadUrdfCase> BadUrdfCases() {
                "<joint name=\"Head\xfe"
                "Yaw\" type=\"revolute\">"),
        true, R"(URDF text: not valid UTF-8 \(byte 0xfe at offset \d+\))"},
-      {"overlong UTF-8", NaoWith(R"(<robot name="nao">)", "<robot name=\"na\xc0\xafo\">"), true,
+      {"overlong UTF-8", NaoWith(R"(<robot name="nao")", "<robot name=\"na\xc0\xafo\""), true,
        R"(URDF text: not valid UTF-8 \(byte 0xc0)"},
       {"surrogate character reference",
-       NaoWith(R"(<robot name="nao">)", "<robot name=\"&#xD800;\">"), true,
+       NaoWith(R"(<robot name="nao")", "<robot name=\"&#xD800;\""), true,
        R"(malformed XML: reference to invalid character number)"},
       {"too many links", many_links, false,
        R"(the model has 501 links, more than the limit of 500)"},
