@@ -47,8 +47,10 @@ BENCHMARK(BM_StandingApart)->Unit(benchmark::kMicrosecond);
 void BM_Clinch(benchmark::State& state) {
   // Both reach forward onto each other's guard and stay pressed together. At
   // full torque the light Naos push each other over; at 30% of the URDF
-  // effort they lean on each other and stand (two steady contact points).
-  ArenaDef def = Def(0.27);
+  // effort they lean on each other and stand. At 0.27 m the hands only bump
+  // now and then; at 0.26 m (the closest the arena allows) they settle into
+  // 9 steady contact points within 0.8 s.
+  ArenaDef def = Def(0.26);
   def.servo.effort_scale = 0.3;
   Arena arena(def);
   for (int r = 0; r < 2; ++r) {
@@ -61,7 +63,7 @@ void BM_Clinch(benchmark::State& state) {
     }
     arena.CommandPose(r, goal);
   }
-  for (int i = 0; i < 500; ++i) arena.Step();
+  for (int i = 0; i < 1000; ++i) arena.Step();
   if (arena.ledger().robot_contacts.empty()) state.SkipWithError("no clinch: the robots do not touch");
   StepLoop(state, arena);
   state.counters["contacts"] = static_cast<double>(arena.ledger().robot_contacts.size());
