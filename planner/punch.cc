@@ -1,5 +1,7 @@
 #include "naobox/planner/punch.h"
 
+#include "dof_vectors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -31,19 +33,14 @@ double BoundingRadius(const robots::Shape& s) {
   return 0.0;
 }
 
-bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+using internal::Contains;
+using internal::Select;
 
 std::vector<int> WithShapes(const robots::RobotModel& model, const std::vector<int>& links) {
   std::vector<int> out;
   for (int l : links) {
     if (!model.link(l).collisions.empty()) out.push_back(l);
   }
-  return out;
-}
-
-Eigen::VectorXd Select(const Eigen::VectorXd& q, const std::vector<int>& dofs) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(dofs.size()));
-  for (size_t i = 0; i < dofs.size(); ++i) out[static_cast<Eigen::Index>(i)] = q[dofs[i]];
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "naobox/planner/swing.h"
 
+#include "dof_vectors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -14,14 +16,8 @@
 namespace naobox::planner {
 namespace {
 
-bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
-
-// The limb's joints (in limb.dofs order) of a full configuration.
-Eigen::VectorXd Select(const Eigen::VectorXd& q, const std::vector<int>& dofs) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(dofs.size()));
-  for (size_t i = 0; i < dofs.size(); ++i) out[static_cast<Eigen::Index>(i)] = q[dofs[i]];
-  return out;
-}
+using internal::Contains;
+using internal::Select;
 
 // Damped IK of the striking point toward `goal` from q (kinematics only, no
 // collision queries). True when it gets within 2 mm; else q is left where
@@ -253,7 +249,6 @@ void PlanSwing(const robots::RobotModel& attacker, const Eigen::Isometry3d& X_WB
   plan->feature_waypoints = plan->raw_waypoints;
   plan->feature_indices = {0, 1, 2};
   plan->follow_through = {best.line.q_end};
-  plan->iterations = solved;
   robots::ForwardKinematics(attacker, X_WB, best.q_touch, &kin);
   plan->contact_point_W = StrikingPoint(attacker, kin, request.limb);
   plan->residual_m = 0.0;

@@ -7,10 +7,8 @@
 // and exit status, and nothing has to prove Bullet's, Mesa's and the planners'
 // global state safe to share. What a process costs beside a thread is a
 // second parse of its scenario, a few milliseconds.
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,8 +34,6 @@
 #include "naobox/scenarios/runner.h"
 #include "naobox/scenarios/scenario.h"
 #include "naobox/scenarios/simulation.h"
-
-extern char** environ;
 
 namespace naobox::scenarios {
 namespace {
@@ -132,31 +128,6 @@ struct Job {
   int status = kExitOk;  // the exit status, or what a signal counts as
   std::string how;       // how it ended, for the summary: "exit 1", "killed by signal 11 (...)"
 };
-
-// Starts `program` with `args`, stdin from /dev/null, stdout and stderr into
-// a pipe whose read end is returned in *output_fd. 0 or an errno.
-int Start(const std::string& program, std::vector<std::string> args, pid_t* pid, int* output_fd) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return errno;  // CLOEXEC: the other runs do not hold it open
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  int error = posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  if (error == 0) error = posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  if (error == 0) error = posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  if (error == 0)
-    error = posix_spawn(pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (error != 0) {
-    ::close(fds[0]);
-    return error;
-  }
-  *output_fd = fds[0];
-  return 0;
-}
 
 // Passes a run's complete lines on, prefixed with its name, one write each
 // (`last`: the run's output ended, and so does its last line).
@@ -286,8 +257,8 @@ int RunBatchCommand(const BatchRunOptions& options, std::ostream& out, std::ostr
     while (forwarded_signal == 0 && running.size() < parallel && next < jobs.size()) {
       Job& job = jobs[next++];
       job.started = true;
-      if (const int error = Start(options.program, RunArguments(options.run, job.path, job.out_dir),
-                                  &job.pid, &job.output_fd);
+      if (const int error = StartCaptured(options.program, RunArguments(options.run, job.path, job.out_dir),
+                                          &job.pid, &job.output_fd);
           error != 0) {
         job.finished = true;
         job.status = kExitInternal;

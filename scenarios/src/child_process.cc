@@ -34,6 +34,28 @@ std::optional<fs::path> FindOnPath(const std::string& program) {
   return std::nullopt;
 }
 
+int StartCaptured(const std::string& program, std::vector<std::string> args, pid_t* pid, int* output_fd) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return errno;  // CLOEXEC: other children do not hold it open
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  int error = posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  if (error == 0) error = posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  if (error == 0) error = posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (error == 0) error = posix_spawn(pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (error != 0) {
+    ::close(fds[0]);
+    return error;
+  }
+  *output_fd = fds[0];
+  return 0;
+}
+
 ChildResult RunCaptured(std::vector<std::string> args) {
   ChildResult result;
   if (args.empty()) {
@@ -48,32 +70,16 @@ ChildResult RunCaptured(std::vector<std::string> args) {
     }
     args[0] = found->string();
   }
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    result.start_error = errno;
-    return result;
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  int file_actions = posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  if (file_actions == 0) file_actions = posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  if (file_actions == 0) file_actions = posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   pid_t pid = 0;
-  const int spawned =
-      file_actions != 0 ? file_actions : posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (spawned != 0) {
-    ::close(fds[0]);
-    result.start_error = spawned;
+  int fd = -1;
+  const std::string program = args[0];
+  if (const int error = StartCaptured(program, std::move(args), &pid, &fd); error != 0) {
+    result.start_error = error;
     return result;
   }
   char buffer[4096];
   for (;;) {
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
     if (n > 0) {
       result.output.append(buffer, static_cast<size_t>(n));
       if (result.output.size() > 2 * kMaxOutputBytes) result.output.erase(0, result.output.size() - kMaxOutputBytes);
@@ -83,7 +89,7 @@ ChildResult RunCaptured(std::vector<std::string> args) {
       break;
     }
   }
-  ::close(fds[0]);
+  ::close(fd);
   if (result.output.size() > kMaxOutputBytes) result.output.erase(0, result.output.size() - kMaxOutputBytes);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {

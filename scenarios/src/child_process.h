@@ -2,6 +2,8 @@
 // argument vector, no shell.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,6 +21,12 @@ struct ChildResult {
   int signal = 0;        // the signal that ended it
   std::string output;    // its stdout and stderr, interleaved; the last 64 KB of them
 };
+
+// Starts the executable `program` with the argument vector `args` (args[0]
+// is what it sees as its name), stdin from /dev/null, stdout and stderr into
+// one pipe whose read end (close-on-exec) is returned in *output_fd. 0, or
+// an errno.
+int StartCaptured(const std::string& program, std::vector<std::string> args, pid_t* pid, int* output_fd);
 
 // Runs `args` (args[0] is a path, or a name looked up with FindOnPath) with
 // stdin from /dev/null and stdout and stderr captured together.
