@@ -843,8 +843,21 @@ void Arena::Impl::UpdateHits() {
   }
 }
 
+namespace {
+
+// Where the torso's z axis leans, in a heading frame (forward, left, up).
+std::string FallDirection(const Eigen::Matrix3d& heading, const Eigen::Isometry3d& X_WB) {
+  const Eigen::Vector3d up = X_WB.linear().col(2);
+  const double f = up.dot(heading.col(0)), l = up.dot(heading.col(1));
+  if (std::abs(f) >= std::abs(l)) return f >= 0.0 ? "front" : "back";
+  return l >= 0.0 ? "left" : "right";
+}
+
+}  // namespace
+
 void Arena::Impl::UpdateStats(double t) {
-  for (BulletRobot& robot : robots) {
+  for (int r = 0; r < 2; ++r) {
+    BulletRobot& robot = robots[At(r)];
     RobotStats& st = robot.stats;
     const double height = robot.state.X_WB.translation().z();
     const double tilt = std::acos(std::clamp(robot.state.X_WB.linear()(2, 2), -1.0, 1.0));
@@ -853,6 +866,16 @@ void Arena::Impl::UpdateStats(double t) {
     if (!st.fell && (height < kFallHeightFraction * st.start_torso_height_m || tilt > kFallTiltRad)) {
       st.fell = true;
       st.fell_at_s = t;
+      st.fell_toward = FallDirection(compiled->start_heading(r), robot.state.X_WB);
+    }
+    if (st.first_floor_link < 0) {
+      for (const ContactPoint& c : ledger.floor_contacts) {
+        const BodyRef& side = c.a.kind == BodyRef::Kind::kRobot ? c.a : c.b;
+        if (side.kind != BodyRef::Kind::kRobot || side.index != r || robot.bp->IsFoot(side.link)) continue;
+        st.first_floor_link = side.link;
+        st.first_floor_link_at_s = t;
+        break;
+      }
     }
     for (int link : robot.touched_links) {
       for (int d : robot.bp->dofs_above_link[At(link)]) robot.dof_contact_t[At(d)] = t;
@@ -1015,6 +1038,14 @@ std::shared_ptr<const Model> Model::Compile(const ArenaDef& def) {
 const ArenaDef& Model::def() const { return impl_->def; }
 int Model::steps_per_tick() const { return impl_->steps_per_tick; }
 bool Model::SharesRobotBodies() const { return impl_->blueprints[0] == impl_->blueprints[1]; }
+Eigen::Matrix3d Model::start_heading(int r) const {
+  Eigen::Vector3d forward = impl_->X_WB0.at(At(r)).linear().col(0);
+  forward.z() = 0.0;
+  forward.normalize();
+  Eigen::Matrix3d heading;
+  heading << forward, Eigen::Vector3d::UnitZ().cross(forward), Eigen::Vector3d::UnitZ();
+  return heading;
+}
 
 ArenaState::ArenaState() = default;
 ArenaState::~ArenaState() = default;

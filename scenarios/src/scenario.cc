@@ -307,20 +307,20 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
   if (node["retract"]) request->retract = r.Bool(node["retract"], field + ".retract");
 }
 
-// What an action does (pose, joints_deg, punch, step_strike, kick, step), into `a`.
+// What an action does (pose, joints_deg, punch, step_strike, kick, step, push), into `a`.
 void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& field,
                     const robots::RobotModel& model, Action* a) {
   int kinds = 0;
-  for (const char* k : {"pose", "punch", "step_strike", "kick", "step"}) kinds += an[k] ? 1 : 0;
+  for (const char* k : {"pose", "punch", "step_strike", "kick", "step", "push"}) kinds += an[k] ? 1 : 0;
   if (an["joints_deg"] && !an["pose"] && kinds == 0) kinds = 1;
   if (an["joints_offset_deg"] && !an["pose"] && kinds == 0) {
     r.Fail(an["joints_offset_deg"], field + ".joints_offset_deg", "needs a pose to be offset from (pose: guard, ...)");
   }
   if (kinds != 1) {
-    r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick, step");
+    r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick, step, push");
   }
   for (const char* key : {"joints_deg", "joints_offset_deg"}) {
-    if (an[key] && (an["punch"] || an["step_strike"] || an["kick"] || an["step"])) {
+    if (an[key] && (an["punch"] || an["step_strike"] || an["kick"] || an["step"] || an["push"])) {
       r.Fail(an[key], field + "." + key, "goes with a pose action only");
     }
   }
@@ -381,6 +381,29 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
                           : planner::Side::kRight;
     }
     if (step_node["forward_m"]) step.step_m = r.Number(step_node["forward_m"], pf + ".forward_m", StepAction::kForwardRange);
+  } else if (const YAML::Node push_node = an["push"]) {
+    a->kind = Action::Kind::kPush;
+    const std::string pf = field + ".push";
+    r.RequireMap(push_node, pf, {"impulse_n_s", "link"});
+    const YAML::Node impulse = push_node["impulse_n_s"];
+    if (!impulse || !impulse.IsSequence() || impulse.size() != 3) {
+      r.Fail(impulse ? impulse : push_node, pf + ".impulse_n_s",
+             "expected [forward, left, up] in N s, in the robot's start heading");
+    }
+    for (int i = 0; i < 3; ++i) {
+      a->push.impulse_n_s[i] =
+          r.Number(impulse[i], pf + ".impulse_n_s[" + std::to_string(i) + "]", PushAction::kImpulseRange);
+    }
+    if (push_node["link"]) {
+      a->push.link = r.String(push_node["link"], pf + ".link");
+      if (model.FindLink(a->push.link) < 0) {
+        std::vector<std::string> names;
+        for (const robots::Link& link : model.links()) names.push_back(link.name);
+        r.Fail(push_node["link"], pf + ".link",
+               "unknown link '" + input::Printable(a->push.link) + "' of " + model.source() +
+                   input::DidYouMean(a->push.link, names));
+      }
+    }
   }
 }
 
@@ -812,7 +835,7 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       const YAML::Node an = n[i];
       const std::string field = "actions[" + std::to_string(i) + "]";
       r.Record(field, an);
-      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step"});
+      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step", "push"});
       Action a;
       a.index = static_cast<int>(i);
       if (!an["at_s"]) r.Fail(an, field + ".at_s", "required: when the action starts, in s");
@@ -901,7 +924,7 @@ Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std:
   } catch (const YAML::Exception& e) {
     r.Fail(e.mark, "", "YAML syntax: " + e.msg);
   }
-  r.RequireMap(node, "command", {"pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step"});
+  r.RequireMap(node, "command", {"pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step", "push"});
   const RobotSpec& spec = scenario.robots[robot];
   const std::shared_ptr<const robots::RobotModel> model =
       spec.model ? spec.model : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(spec.urdf));

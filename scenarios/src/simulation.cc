@@ -172,6 +172,12 @@ void Simulation::Impl::Dispatch(const Action& action) {
     case Action::Kind::kStep:
       StartStep(action);
       break;
+    case Action::Kind::kPush: {
+      // In the robot's start heading: x forward, y left, z up.
+      arena->ApplyImpulse(r, model.FindLink(action.push.link),
+                          arena->compiled()->start_heading(r) * action.push.impulse_n_s);
+      break;
+    }
   }
 }
 
@@ -456,6 +462,12 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
     rj["start_pose"] = m.scenario.robots[r].pose;
     rj["fell"] = st.fell;
     rj["fell_at_s"] = st.fell_at_s ? Json(*st.fell_at_s) : Json(nullptr);
+    // Only when it fell or a link other than a foot touched the floor.
+    if (st.fell) rj["fell_toward"] = st.fell_toward;
+    if (st.first_floor_link >= 0) {
+      rj["first_floor_link"] = m.models[static_cast<size_t>(r)]->link(st.first_floor_link).name;
+      rj["first_floor_link_at_s"] = *st.first_floor_link_at_s;
+    }
     rj["start_torso_height_m"] = st.start_torso_height_m;
     rj["min_torso_height_m"] = st.min_torso_height_m;
     rj["final_torso_height_m"] = s.X_WB.translation().z();

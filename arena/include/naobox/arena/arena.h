@@ -123,6 +123,13 @@ struct RobotStats {
   double max_tilt_rad = 0.0;        // torso z axis from vertical
   bool fell = false;                // torso below 60% of its start height, or tilted past 60 deg
   std::optional<double> fell_at_s;
+  // Which way it fell, in its start heading: where the torso's z axis
+  // leaned at fell_at_s ("front", "back", "left", "right").
+  std::string fell_toward;
+  // The first link other than a foot to touch the floor (model link index),
+  // and when: a hand that breaks a fall, or a fall's first blow on the floor.
+  int first_floor_link = -1;
+  std::optional<double> first_floor_link_at_s;
   // Servo compliance: largest joint speed while driven by the servos alone
   // (no link the joint moves touched the other robot, a prop or this robot
   // within kBackdriveSettle_s), and that speed over the joint's own limit.
@@ -166,6 +173,9 @@ class Model {
   const ArenaDef& def() const;
   int steps_per_tick() const;  // servo ticks happen every this many steps
   bool SharesRobotBodies() const;  // both boxers use one compiled robot
+  // The frame of robot r's start heading (columns forward, left, up: the
+  // torso's x turned level, and the vertical), in world.
+  Eigen::Matrix3d start_heading(int r) const;
 
  private:
   Model();

@@ -72,8 +72,16 @@ struct KickAction {
   bool retract = true;            // the leg back from the target as soon as the blow has landed
 };
 
+// A shove: an impulse on one link over one physics step, in the robot's
+// start heading (x forward, y left, z up), at the link's centre of mass. A
+// test of balance, or how a knockdown is staged.
+struct PushAction {
+  Eigen::Vector3d impulse_n_s = Eigen::Vector3d::Zero();
+  std::string link = "torso";  // a link of the robot's URDF
+  static constexpr input::Range kImpulseRange{-20.0, 20.0, false, "N s"};
+};
 struct Action {
-  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep };
+  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep, kPush };
   double at_s = 0.0;
   int robot = 0;  // 0 red, 1 blue
   Kind kind = Kind::kPose;
@@ -82,6 +90,7 @@ struct Action {
   StepStrikeAction step_strike;
   KickAction kick;
   StepAction step;
+  PushAction push;
   int index = 0;  // position in the actions list, for messages ("actions[3]"); -1 commanded (ParseCommand)
 };
 
