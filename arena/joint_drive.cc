@@ -78,10 +78,12 @@ void JointDriveConstraint::AppliedTorques(double dt_s, double* tau_by_dof) {
 
 void JointDriveConstraint::finalizeMultiDof() {
   allocateJacobiansMultiDof();
+  columns_.assign(joints_.size(), 0);
   for (int row = 0; row < getNumRows(); ++row) {
     btScalar* jac = jacobianA(row);
     std::fill(jac, jac + m_jacSizeA, btScalar(0));
-    jac[6 + m_bodyA->getLink(joints_[static_cast<size_t>(row)].link).m_dofOffset] = 1;
+    columns_[static_cast<size_t>(row)] = 6 + m_bodyA->getLink(joints_[static_cast<size_t>(row)].link).m_dofOffset;
+    jac[columns_[static_cast<size_t>(row)]] = 1;
   }
   m_numDofsFinalized = m_jacSizeBoth;
 }
@@ -142,27 +144,16 @@ void JointDriveConstraint::createConstraintRows(btMultiBodyConstraintArray& rows
 
 btScalar DriveSolver::SweepDrives() {
   btScalar residual = 0;
-  const int rows = m_multiBodyNonContactConstraints.size();
-  for (int j = 0; j < rows; ++j) {
-    btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[j];
-    // The rows of other constraints (a joint-limit row, say) are the base
-    // solver's: ours are found by address, before any cast.
-    if (c.m_orgConstraint == nullptr) continue;
-    const auto found = std::find_if(drives_.begin(), drives_.end(), [&](const JointDriveConstraint* d) {
-      return static_cast<const btMultiBodyConstraint*>(d) == c.m_orgConstraint;
-    });
-    if (found == drives_.end()) continue;
-    const JointDriveConstraint* drive = *found;
+  for (const DriveRowRef& ref : drive_rows_) {
+    btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[ref.solver_row];
     if (!(c.m_jacDiagABInv > 0)) continue;
     const int ndof = c.m_multiBodyA->getNumDofs() + 6;
-    // The joint's speed now: predicted, plus what every row applied so far.
-    double v = c.m_rhs;
-    for (int i = 0; i < ndof; ++i) {
-      v += m_data.m_jacobians[c.m_jacAindex + i] * m_data.m_deltaVelocities[c.m_deltaVelAindex + i];
-    }
+    // The joint's speed now: predicted, plus what every row applied so far
+    // (the Jacobian is a unit vector, so its product is one entry).
+    const double v = c.m_rhs + m_data.m_deltaVelocities[c.m_deltaVelAindex + ref.column];
     const double w = 1.0 / c.m_jacDiagABInv;
     const double lambda = c.m_appliedImpulse;
-    const double solved = drive->row(c.m_orgDofIndex).Solve(v - w * lambda, w);
+    const double solved = ref.row->Solve(v - w * lambda, w);
     const double delta = solved - lambda;
     c.m_appliedImpulse = solved;
     c.m_lowerLimit = solved;
@@ -175,6 +166,22 @@ btScalar DriveSolver::SweepDrives() {
     residual = std::max(residual, btScalar(w * delta * w * delta));
   }
   return residual;
+}
+
+void DriveSolver::FindDriveRows() {
+  drive_rows_.clear();
+  const int rows = m_multiBodyNonContactConstraints.size();
+  for (int j = 0; j < rows; ++j) {
+    const btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[j];
+    // The rows of other constraints (a joint-limit row, say) are the base
+    // solver's: ours are found by address, before any cast.
+    if (c.m_orgConstraint == nullptr) continue;
+    const auto found = std::find_if(drives_.begin(), drives_.end(), [&](const JointDriveConstraint* d) {
+      return static_cast<const btMultiBodyConstraint*>(d) == c.m_orgConstraint;
+    });
+    if (found == drives_.end()) continue;
+    drive_rows_.push_back({j, (*found)->column(c.m_orgDofIndex), &(*found)->row(c.m_orgDofIndex)});
+  }
 }
 
 bool DriveSolver::BlowLands(btPersistentManifold** manifolds, int count) const {
@@ -196,6 +203,7 @@ btScalar DriveSolver::solveGroupCacheFriendlyIterations(btCollisionObject** bodi
                                                         btTypedConstraint** constraints, int numConstraints,
                                                         const btContactSolverInfo& infoGlobal,
                                                         btIDebugDraw* debugDrawer) {
+  FindDriveRows();
   btContactSolverInfo info = infoGlobal;
   if (impact_iterations_ > info.m_numIterations && BlowLands(manifoldPtr, numManifolds)) {
     info.m_numIterations = impact_iterations_;

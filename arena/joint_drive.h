@@ -64,6 +64,9 @@ class JointDriveConstraint : public btMultiBodyConstraint {
   void AppliedTorques(double dt_s, double* tau_by_dof);
   // The row a solver row stands for (its m_orgDofIndex), for this step.
   const DriveRow& row(int index) const { return rows_[static_cast<size_t>(index)]; }
+  // The one non-zero entry of a row's Jacobian (6 + the joint's dof offset
+  // in the btMultiBody's velocity vector): the row's speed is that entry.
+  int column(int index) const { return columns_[static_cast<size_t>(index)]; }
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
@@ -76,6 +79,7 @@ class JointDriveConstraint : public btMultiBodyConstraint {
   std::vector<JointDriveParams> joints_;
   std::vector<double> v0_, target_, torque_limit_;
   std::vector<DriveRow> rows_;
+  std::vector<int> columns_;
 };
 
 // Bullet's multibody solver, with the drive rows solved by DriveRow::Solve
@@ -108,8 +112,17 @@ class DriveSolver : public btMultiBodyConstraintSolver {
 
  private:
   btScalar SweepDrives();
+  void FindDriveRows();
   bool BlowLands(btPersistentManifold** manifolds, int count) const;
   std::vector<const JointDriveConstraint*> drives_;
+  // This step's drive rows among the solver's non-contact rows, found once
+  // after the setup (the rows do not change during the iterations).
+  struct DriveRowRef {
+    int solver_row;
+    int column;
+    const DriveRow* row;
+  };
+  std::vector<DriveRowRef> drive_rows_;
   int impact_iterations_ = 0;
   std::function<bool(const btPersistentManifold&)> is_blow_;
   bool impact_open_ = false;
