@@ -2,7 +2,8 @@
 // of 2 N s on its torso and stays up; one of 4 N s topples it, and the report
 // says when, which way and which link met the floor first. Measured with no
 // balance controller (docs/scenarios.md, "push"): 2.5 N s to either side is
-// the largest recovered, 3 N s falls. And the action's bad input.
+// the largest recovered, 3 N s falls. The bundled knockdown, counted out. And
+// the action's bad input.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,25 @@ TEST(PushAction, AHarderShoveTopplesItAndTheFallIsReported) {
     EXPECT_EQ(red["first_floor_link"].get<std::string>().substr(0, 2), std::string(toward).substr(0, 1) + "_");
     EXPECT_GT(red["first_floor_link_at_s"].get<double>(), 0.3);
   }
+}
+
+// scenarios/knockdown.yaml: blue shoved over backwards, counted out.
+TEST(PushAction, TheBundledKnockdownEndsInAKnockOut) {
+  Scenario scenario = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/knockdown.yaml");
+  scenario.output.frames = false;
+  Simulation sim(scenario);
+  ASSERT_TRUE(sim.RunToEnd().ok);
+  const nlohmann::json report = nlohmann::json::parse(sim.ReportJson());
+  const nlohmann::json& blue = report["robots"]["blue"];
+  SCOPED_TRACE(blue.dump());
+  EXPECT_EQ(blue["fell_toward"], "back");
+  EXPECT_EQ(blue["first_floor_link"], "head");
+  EXPECT_FALSE(report["robots"]["red"]["fell"].get<bool>());
+  const nlohmann::json& result = report["match"]["result"];
+  EXPECT_EQ(result["winner"], "red");
+  EXPECT_EQ(result["method"], "KO");
+  // The count of 10 s from the knockdown.
+  EXPECT_NEAR(result["end_s"].get<double>(), blue["fell_at_s"].get<double>() + 10.0, 0.05);
 }
 
 TEST(PushAction, BadFieldsAreLocated) {
