@@ -1,6 +1,8 @@
 #include "naobox/planner/collision.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 
 #include <btBulletCollisionCommon.h>
@@ -60,14 +62,22 @@ struct PlacedLink {
 
 // A lower bound on the distance between two links: the bounding spheres'
 // gap when that exceeds `cutoff_m`, else the closest pair of primitives'.
-double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double cutoff_m) {
-  const double spheres = (a.center_W - b.center_W).norm() - a.radius_m - b.radius_m;
+double SpheresGap(const PlacedLink& a, const PlacedLink& b) {
+  return (a.center_W - b.center_W).norm() - a.radius_m - b.radius_m;
+}
+
+// The same, given the bounding spheres' gap.
+double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double spheres, double cutoff_m) {
   if (spheres > cutoff_m) return spheres;
   double best = std::numeric_limits<double>::infinity();
   for (const WorldPrimitive& pa : a.placed) {
     for (const WorldPrimitive& pb : b.placed) best = std::min(best, DistanceLowerBound(pa, pb));
   }
   return std::max(best, spheres);
+}
+
+double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double cutoff_m) {
+  return LinkDistanceLowerBound(a, b, SpheresGap(a, b), cutoff_m);
 }
 
 // The slack of FirstTouchedExcept is only worked out exactly for links this
@@ -102,6 +112,33 @@ struct CollisionScene::Impl {
   // The same links as analytic primitives, in the same order.
   std::vector<PlacedLink> moving_placed, fixed_placed;
 
+  // A sphere holding every moving link (the broad phase's first cut).
+  Eigen::Vector3d moving_center_W = Eigen::Vector3d::Zero();
+  double moving_radius_m = 0.0;
+
+  void PlaceMovingSphere() {
+    if (moving_placed.empty()) return;
+    moving_center_W = Eigen::Vector3d::Zero();
+    for (const PlacedLink& m : moving_placed) moving_center_W += m.center_W;
+    moving_center_W /= static_cast<double>(moving_placed.size());
+    moving_radius_m = 0.0;
+    for (const PlacedLink& m : moving_placed) {
+      moving_radius_m = std::max(moving_radius_m, (m.center_W - moving_center_W).norm() + m.radius_m);
+    }
+  }
+
+  // A lower bound on the distance from every moving link to fixed object j.
+  double SetDistanceLowerBound(size_t j) const {
+    const PlacedLink& f = fixed_placed[j];
+    return (f.center_W - moving_center_W).norm() - f.radius_m - moving_radius_m;
+  }
+
+  // Whether Bullet could report any moving object and fixed object j within
+  // max_distance_m (false: none can).
+  bool SetMayBeWithin(size_t j, double max_distance_m) const {
+    return moving_placed.empty() || SetDistanceLowerBound(j) <= max_distance_m + kBulletScreenMargin_m;
+  }
+
   // Whether Bullet could report moving object i and fixed object j within
   // max_distance_m: the analytic screen.
   bool MayBeWithin(size_t i, size_t j, double max_distance_m) const {
@@ -129,7 +166,9 @@ struct CollisionScene::Impl {
   void Query(double max_distance_m, std::vector<LinkContact>* out) {
     for (size_t i = 0; i < moving_objects.size(); ++i) {
       for (size_t j = 0; j < fixed_objects.size(); ++j) {
-        if (MayBeWithin(i, j, max_distance_m)) PairQuery(i, j, max_distance_m, out);
+        if (SetMayBeWithin(j, max_distance_m) && MayBeWithin(i, j, max_distance_m)) {
+          PairQuery(i, j, max_distance_m, out);
+        }
       }
     }
   }
@@ -170,6 +209,7 @@ CollisionScene::CollisionScene(const robots::RobotModel& moving, std::vector<int
     placed.Place(Eigen::Isometry3d::Identity());
     impl_->moving_placed.push_back(std::move(placed));
   }
+  impl_->PlaceMovingSphere();
   robots::Kinematics kin;
   robots::ForwardKinematics(fixed, X_WF, q_fixed, &kin);
   for (size_t link = 0; link < fixed.links().size(); ++link) {
@@ -200,6 +240,7 @@ void CollisionScene::SetMoving(const robots::Kinematics& kin) {
     impl_->moving_objects[i]->setWorldTransform(bullet::ToBt(kin.X_WL[link]));
     impl_->moving_placed[i].Place(kin.X_WL[link]);
   }
+  impl_->PlaceMovingSphere();
 }
 
 void CollisionScene::SetMoving(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q) {
@@ -236,18 +277,70 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
 int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double within_m,
                                        std::vector<double>* slack_m) const {
   const size_t n = impl_->moving_objects.size();
+  const size_t m = impl_->fixed_objects.size();
   if (slack_m) slack_m->assign(n, std::numeric_limits<double>::infinity());
   const double cutoff = within_m + kBulletScreenMargin_m;
+  // The fixed links that count, and their gap to the sphere round every
+  // moving link (NaN: excepted).
+  std::array<double, 32> gap_on_stack;
+  // Robots of more than 32 links with shapes take the heap.
+  std::vector<double> gap_on_heap(m > gap_on_stack.size() ? m : 0, 0.0);
+  double* set_gap = m > gap_on_stack.size() ? gap_on_heap.data() : gap_on_stack.data();
+  for (size_t j = 0; j < m; ++j) set_gap[j] = std::numeric_limits<double>::quiet_NaN();
+  for (size_t j = 0; j < m; ++j) {
+    if (std::find(except.begin(), except.end(), impl_->fixed_placed[j].link) == except.end()) {
+      set_gap[j] = impl_->SetDistanceLowerBound(j);
+    }
+  }
+  // A fixed link this far from the set can neither be touched nor have its
+  // primitives worked out (beyond every horizon): its set gap stands for all pairs.
+  const double far = cutoff + kSlackHorizon_m;
+  // Per moving link: its nearest fixed link and the bound worked out there
+  // (reused below).
+  std::array<size_t, 16> nearest_of;
+  std::array<double, 16> nearest_bound;
+  nearest_of.fill(m);
+  if (slack_m) {
+    // Each moving link's nearest fixed link by bounding spheres first: the
+    // slack, and with it the horizon below, starts small.
+    for (size_t i = 0; i < n; ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      size_t at = m;
+      for (size_t j = 0; j < m; ++j) {
+        if (!(set_gap[j] <= far)) continue;
+        const double g = SpheresGap(impl_->moving_placed[i], impl_->fixed_placed[j]);
+        if (g < nearest) {
+          nearest = g;
+          at = j;
+        }
+      }
+      if (at == m) continue;
+      const double bound = LinkDistanceLowerBound(impl_->moving_placed[i], impl_->fixed_placed[at], nearest, far);
+      (*slack_m)[i] = std::max(0.0, bound - cutoff);
+      if (i < nearest_of.size() && !(nearest > far)) {
+        nearest_of[i] = at;
+        nearest_bound[i] = bound;
+      }
+    }
+  }
   std::vector<LinkContact> scratch;
   // Fixed objects are in link order: the first touched one is the answer.
-  for (size_t j = 0; j < impl_->fixed_objects.size(); ++j) {
+  for (size_t j = 0; j < m; ++j) {
+    if (std::isnan(set_gap[j])) continue;
     const PlacedLink& fixed = impl_->fixed_placed[j];
-    if (std::find(except.begin(), except.end(), fixed.link) != except.end()) continue;
+    if (set_gap[j] > far) {
+      if (slack_m) {
+        for (double& s : *slack_m) s = std::min(s, set_gap[j] - cutoff);
+      }
+      continue;
+    }
     for (size_t i = 0; i < n; ++i) {
       // The primitives are only worked out where they could lower the slack.
       const double horizon =
           slack_m ? cutoff + std::min(kSlackHorizon_m, (*slack_m)[i]) : cutoff;
-      const double bound = LinkDistanceLowerBound(impl_->moving_placed[i], fixed, horizon);
+      const double bound = i < nearest_of.size() && nearest_of[i] == j
+                               ? nearest_bound[i]
+                               : LinkDistanceLowerBound(impl_->moving_placed[i], fixed, horizon);
       if (bound > cutoff) {
         if (slack_m) (*slack_m)[i] = std::min((*slack_m)[i], bound - cutoff);
         continue;
@@ -279,6 +372,30 @@ double CollisionScene::Distance(int fixed_link, const std::vector<int>& from_lin
     for (const LinkContact& c : found) best = std::min(best, c.distance_m);
   }
   return best;
+}
+
+CollisionScene::Touching CollisionScene::TouchingLinks(int target, const std::vector<int>& from_links) const {
+  Touching out;
+  std::vector<LinkContact> scratch;
+  for (size_t j = 0; j < impl_->fixed_placed.size(); ++j) {
+    const int link = impl_->fixed_placed[j].link;
+    const bool is_target = link == target;
+    if (!is_target && out.other >= 0) continue;  // a lower link already touches
+    if (!impl_->SetMayBeWithin(j, kTouchDistance_m)) continue;
+    for (size_t i = 0; i < impl_->moving_objects.size(); ++i) {
+      if (is_target && std::find(from_links.begin(), from_links.end(), impl_->moving_links[i]) == from_links.end()) {
+        continue;
+      }
+      if (!impl_->PairWithin(i, j, kTouchDistance_m, &scratch)) continue;
+      if (is_target) {
+        out.target = true;
+      } else {
+        out.other = link;
+      }
+      break;
+    }
+  }
+  return out;
 }
 
 const std::vector<int>& CollisionScene::moving_links() const { return impl_->moving_links; }

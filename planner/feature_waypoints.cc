@@ -95,7 +95,9 @@ int JointMoveChecker::Cleared(const Eigen::VectorXd& q, const std::vector<double
     const double* centre = &c.centres[r * dofs];
     const double* slack = &c.slack_m[r * links];
     double further = INFINITY;
-    for (size_t i = 0; i < links; ++i) {
+    // The tip first: it is nearest the obstacles, so a region it leaves is
+    // rejected after one link.
+    for (size_t i = links; i-- > 0;) {
       double moved = 0.0;
       for (const Lever& lever : levers_[i]) moved += std::abs(q[lever.dof] - centre[lever.column]) * lever.reach_m;
       const double left = slack[i] - (moved * (1.0 + 1e-9) + 1e-15);

@@ -83,6 +83,54 @@ double Depth(const Eigen::Vector3d& p, const WorldPrimitive& s, Eigen::Vector3d*
   return radial;
 }
 
+// The separating-axis gaps of two boxes over the face normals of each and
+// the cross products of their edge directions (Ericson 4.4.1), worked out in
+// a's frame: the same 15 axes as GapAlong's, at a quarter of the cost.
+double BoxBoxGap(const WorldPrimitive& a, const WorldPrimitive& b) {
+  const Eigen::Matrix3d R = a.R_WS.transpose() * b.R_WS;  // R(i, j) = a_i . b_j
+  const Eigen::Matrix3d abs_R = R.cwiseAbs();
+  const Eigen::Vector3d t = a.R_WS.transpose() * (b.center_W - a.center_W);
+  const Eigen::Vector3d& ha = a.half_extents_m;
+  const Eigen::Vector3d& hb = b.half_extents_m;
+  double best = -INFINITY;
+  for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(t[i]) - ha[i] - abs_R.row(i).dot(hb));
+  for (int j = 0; j < 3; ++j) best = std::max(best, std::abs(R.col(j).dot(t)) - hb[j] - abs_R.col(j).dot(ha));
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      // a_i x b_j in a's frame, from R's entries (no cancellation when the
+      // edges are near parallel; those axes are skipped, as GapAlong does).
+      const Eigen::Vector3d n = Eigen::Vector3d::Unit(i).cross(R.col(j));
+      const double length = n.norm();
+      if (length < 1e-10) continue;
+      const double extent_a = ha.dot(n.cwiseAbs());
+      const double extent_b = hb.dot((R.transpose() * n).cwiseAbs());
+      best = std::max(best, (std::abs(n.dot(t)) - extent_a - extent_b) / length);
+    }
+  }
+  return best;
+}
+
+// The same for a box and a cylinder: the box's face normals, the cylinder's
+// axis and their cross products, in the box's frame.
+double BoxCylinderGap(const WorldPrimitive& box, const WorldPrimitive& cyl) {
+  const Eigen::Vector3d z = box.R_WS.transpose() * cyl.R_WS.col(2);
+  const Eigen::Vector3d t = box.R_WS.transpose() * (cyl.center_W - box.center_W);
+  const Eigen::Vector3d& h = box.half_extents_m;
+  const double hc = cyl.half_extents_m.z(), r = cyl.radius_m;
+  const auto cylinder_extent = [&](double c) { return hc * std::abs(c) + r * std::sqrt(std::max(0.0, 1.0 - c * c)); };
+  double best = -INFINITY;
+  for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(t[i]) - h[i] - cylinder_extent(z[i]));
+  best = std::max(best, std::abs(z.dot(t)) - h.dot(z.cwiseAbs()) - hc);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d n = Eigen::Vector3d::Unit(i).cross(z);
+    const double length = n.norm();
+    if (length < 1e-10) continue;
+    // n is perpendicular to the cylinder's axis: its extent is its radius.
+    best = std::max(best, (std::abs(n.dot(t)) - h.dot(n.cwiseAbs())) / length - r);
+  }
+  return best;
+}
+
 }  // namespace
 
 WorldPrimitive WorldPrimitive::Place(const robots::Shape& shape, const Eigen::Isometry3d& X_WS) {
@@ -194,7 +242,7 @@ ClosestPoints SphereDistance(const WorldPrimitive& a, const WorldPrimitive& b) {
       n = d / len;
       out.on_b_W = q;
     } else {
-      Eigen::Vector3d outward;
+      Eigen::Vector3d outward = Eigen::Vector3d::Zero();
       centre_distance = -Depth(c, b, &outward);
       n = -outward;  // from a into b: a leaves b along -n
       out.on_b_W = c - centre_distance * outward;
@@ -214,8 +262,16 @@ double DistanceLowerBound(const WorldPrimitive& a, const WorldPrimitive& b) {
   // Face normals and edge directions of each, and the cross products of the
   // edge directions: the 15 axes of the box-box test (Ericson 4.4.1), with a
   // cylinder's axis standing in for a box's three.
-  const int na = a.type == ShapeType::kBox ? 3 : 1;
-  const int nb = b.type == ShapeType::kBox ? 3 : 1;
+  if (a.type == ShapeType::kBox && b.type == ShapeType::kBox) return std::max(best, BoxBoxGap(a, b));
+  if (a.type == ShapeType::kBox) {
+    best = std::max(best, BoxCylinderGap(a, b));
+  } else if (b.type == ShapeType::kBox) {
+    best = std::max(best, BoxCylinderGap(b, a));
+  }
+  // Two cylinders: their axes and its cross product (a box's pairs are done above).
+  const bool cylinders = a.type == ShapeType::kCylinder && b.type == ShapeType::kCylinder;
+  const int na = cylinders ? 1 : 0;
+  const int nb = cylinders ? 1 : 0;
   const auto axis = [](const WorldPrimitive& s, int i) -> Eigen::Vector3d {
     return s.type == ShapeType::kBox ? s.R_WS.col(i) : s.R_WS.col(2);
   };

@@ -1,6 +1,7 @@
 #include "naobox/planner/punch.h"
 
 #include "dof_vectors.h"
+#include "ik_step.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,23 +55,22 @@ std::string Fmt(double v) {
 struct ContactState {
   bool target = false;   // an attacking link touches the target link
   int obstacle = -1;     // a limb link touches this non-target link (-1: none)
-  double residual_m = kResidualHorizon_m;  // attacking links to the target
 };
 
-ContactState Classify(const CollisionScene& scene, const std::vector<int>& attacking, int target,
-                      double residual_horizon_m) {
+// The contacts after a step.
+ContactState Classify(const CollisionScene& scene, const std::vector<int>& attacking, int target) {
+  const CollisionScene::Touching t = scene.TouchingLinks(target, attacking);
   ContactState out;
-  for (const LinkContact& c : scene.Contacts(residual_horizon_m)) {
-    const bool touching = c.distance_m <= kTouchDistance_m;
-    if (c.fixed_link == target) {
-      if (!Contains(attacking, c.moving_link)) continue;
-      out.residual_m = std::min(out.residual_m, c.distance_m);
-      out.target = out.target || touching;
-    } else if (touching && (out.obstacle < 0 || c.fixed_link < out.obstacle)) {
-      out.obstacle = c.fixed_link;
-    }
-  }
+  out.target = t.target;
+  out.obstacle = t.other;
   return out;
+}
+
+// The signed distance from the attacking links to the target, capped at the
+// horizon: the target's pairs only (a distance query over every pair costs
+// ~200 contact queries), and only where a path ends.
+double Residual(const CollisionScene& scene, const std::vector<int>& attacking, int target) {
+  return scene.Distance(target, attacking, kResidualHorizon_m);
 }
 
 bool IsArc(PunchKind kind) { return kind == PunchKind::kHook || kind == PunchKind::kUppercut; }
@@ -303,7 +303,7 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
   CollisionScene scene(attacker, plan.limb_links, defender, opponent.X_WB, opponent.q);
   scene.SetMoving(kin);
   plan.raw_waypoints.push_back(q);
-  ContactState contact = Classify(scene, plan.attacking_links, plan.target_link, kTouchDistance_m);
+  ContactState contact = Classify(scene, plan.attacking_links, plan.target_link);
   if (request.planner == PathPlanner::kRrtConnect) {
     // RRT-Connect replaces the raw waypoints, ending at first contact
     // (rrt_connect.h); the loop below then stops at once on that contact
@@ -314,7 +314,7 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
     robots::ForwardKinematics(attacker, X_WB, q, &kin);
     p = StrikingPoint(attacker, kin, request.limb);
     scene.SetMoving(kin);
-    contact = Classify(scene, plan.attacking_links, plan.target_link, kTouchDistance_m);
+    contact = Classify(scene, plan.attacking_links, plan.target_link);
   }
   const SlicePlane axes = SlicePlane::Through(p, plan.attack_direction_W);
   std::optional<ArcPath> arc;
@@ -323,6 +323,13 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
     arc.emplace(KindArc(request.kind, p, plan.target_point_W, request.arc_angle_deg * std::numbers::pi / 180.0,
                         X_WB.translation(),
                         kin.p_WJ[static_cast<size_t>(limb.dofs.front())]));
+  }
+  // An IK step changes the limb's dofs and those that mimic them: when no
+  // dof outside the limb follows one inside, only the limb's links move.
+  bool limb_moves_alone = true;
+  for (int d = 0; d < attacker.num_dofs(); ++d) {
+    const int master = attacker.dof_joint(d).mimic_dof;
+    if (master >= 0 && Contains(limb.dofs, master) && !Contains(limb.dofs, d)) limb_moves_alone = false;
   }
   int stalled = 0;
   bool done = false;
@@ -369,25 +376,29 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
       dp_W = (a * (a.dot(diff) / distance) + slice.e1_W * f.direction.x() +
               slice.e2_W * f.direction.y()) * request.step_m;
     }
-    q = IkStep(attacker, kin, request.limb, q, dp_W, request.ik).q;
-    robots::ForwardKinematics(attacker, X_WB, q, &kin);
+    internal::IkStepInPlace(attacker, kin, request.limb, dp_W, request.ik, &q);
+    if (limb_moves_alone) {
+      robots::ForwardKinematicsOfLinks(attacker, q, limb.links, &kin);
+    } else {
+      robots::ForwardKinematics(attacker, X_WB, q, &kin);
+    }
     const Eigen::Vector3d p_next = StrikingPoint(attacker, kin, request.limb);
     stalled = (p_next - p).norm() < kStuckFraction * request.step_m ? stalled + 1 : 0;
     p = p_next;
     plan.raw_waypoints.push_back(q);
     plan.iterations = it + 1;
     scene.SetMoving(kin);
-    contact = Classify(scene, plan.attacking_links, plan.target_link, kTouchDistance_m);
+    contact = Classify(scene, plan.attacking_links, plan.target_link);
     if (stalled >= kStuckIterations && !contact.target && contact.obstacle < 0) {
       plan.status = PlanStatus::kIkStuck;
       plan.message = "the striking point stopped moving after " + std::to_string(plan.iterations) +
                      " iterations (joint limits or a singularity), " +
-                     Fmt(Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m).residual_m) +
+                     Fmt(Residual(scene, plan.attacking_links, plan.target_link)) +
                      " m from the target";
       done = true;
     }
   }
-  plan.residual_m = Classify(scene, plan.attacking_links, plan.target_link, kResidualHorizon_m).residual_m;
+  plan.residual_m = Residual(scene, plan.attacking_links, plan.target_link);
   plan.contact_point_W = p;
   if (arc) plan.attack_direction_W = arc->Tangent(arc_s);
   if (!plan.ok()) return plan;

@@ -13,6 +13,71 @@ double Cubic(double c1, double c2, double u) {
   return 3.0 * v * v * u * c1 + 3.0 * v * u * u * c2 + u * u * u;
 }
 
+bool InUnit(double c) { return c >= 0.0 && c <= 1.0; }
+
+// The 50 halvings of [0, 1] that BezierCurve's bisections take on "f(mid) <
+// target" (true: the lower end moves up), into [*lo, *hi].
+template <typename F>
+void PlainBisect(const F& f, double target, double* lo, double* hi) {
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (*lo + *hi);
+    (f(mid) < target ? *lo : *hi) = mid;
+  }
+}
+
+// |Cubic as computed - Cubic exactly| for u, c1, c2 in [0, 1]: the three
+// terms are at most 4/9, 4/9 and 1, each off by at most 6 roundings of
+// 2^-53 relative, plus two additions: below 1.2e-15; with room.
+constexpr double kCubicError = 1e-14;
+
+// The same halvings, the same bits, with f evaluated only where its outcome
+// is not already known. f must be monotone up to 2 kCubicError (f(m) <=
+// f(m') + 2 kCubicError for m <= m'): a Cubic with c1, c2 in [0, 1] is
+// monotone and evaluated within kCubicError; the bisection's u(t) is
+// monotone in t, so a BezierCurve's progress is too. Then one evaluation
+// below the guess, f(a) < target - 2 kCubicError, settles every mid <= a,
+// and one above settles every mid >= b: only the halvings between a and b
+// (the last ten or so) evaluate f. A poor guess costs time, never bits.
+template <typename F>
+void BisectKnowing(const F& f, double target, double guess, double* lo, double* hi) {
+  constexpr double kSlack = 2.0 * kCubicError;
+  double below = -1.0, above = 2.0;  // mids <= below are true, >= above false
+  for (double d : {4e-13, 1e-10, 1e-7}) {
+    if (guess - d <= 0.0) break;
+    if (f(guess - d) < target - kSlack) {
+      below = guess - d;
+      break;
+    }
+  }
+  for (double d : {4e-13, 1e-10, 1e-7}) {
+    if (guess + d >= 1.0) break;
+    if (f(guess + d) >= target + kSlack) {
+      above = guess + d;
+      break;
+    }
+  }
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (*lo + *hi);
+    const bool lower = mid <= below ? true : mid >= above ? false : f(mid) < target;
+    (lower ? *lo : *hi) = mid;
+  }
+}
+
+// Newton's iterations for Cubic(c1, c2, u) = value from u0, in [0, 1]: a
+// guess for BisectKnowing.
+double NewtonGuess(double c1, double c2, double value, double u0) {
+  double u = u0;
+  for (int i = 0; i < 8; ++i) {
+    const double v = 1.0 - u;
+    const double slope = 3.0 * (v * v * c1 + 2.0 * v * u * (c2 - c1) + u * u * (1.0 - c2));
+    if (!(slope > 1e-12)) break;
+    const double next = std::clamp(u - (Cubic(c1, c2, u) - value) / slope, 0.0, 1.0);
+    if (next == u) break;
+    u = next;
+  }
+  return u;
+}
+
 // Largest |b - a| over the joints (0 for empty vectors).
 double LargestChange(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   double largest = 0.0;
@@ -38,10 +103,12 @@ void AppendLimited(const Eigen::VectorXd& b, const TimingDef& def, std::vector<E
 double BezierCurve::operator()(double t) const {
   t = std::clamp(t, 0.0, 1.0);
   // The time coordinate is monotone in u: bisection finds u(t) to 1e-12.
+  const auto x = [this](double u) { return Cubic(p1.x(), p2.x(), u); };
   double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 50; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (Cubic(p1.x(), p2.x(), mid) < t ? lo : hi) = mid;
+  if (InUnit(p1.x()) && InUnit(p2.x())) {
+    BisectKnowing(x, t, NewtonGuess(p1.x(), p2.x(), t, t), &lo, &hi);
+  } else {
+    PlainBisect(x, t, &lo, &hi);
   }
   return Cubic(p1.y(), p2.y(), 0.5 * (lo + hi));
 }
@@ -52,10 +119,14 @@ const BezierCurve& Curve(CurveType type) { return type == CurveType::kA ? kCurve
 
 double BezierCurve::Inverse(double s) const {
   s = std::clamp(s, 0.0, 1.0);
+  const auto progress = [this](double t) { return (*this)(t); };
   double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 50; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    ((*this)(mid) < s ? lo : hi) = mid;
+  if (InUnit(p1.x()) && InUnit(p2.x()) && InUnit(p1.y()) && InUnit(p2.y())) {
+    // Progress s is reached where the curve's parameter solves y(u) = s.
+    const double u = NewtonGuess(p1.y(), p2.y(), s, s);
+    BisectKnowing(progress, s, Cubic(p1.x(), p2.x(), u), &lo, &hi);
+  } else {
+    PlainBisect(progress, s, &lo, &hi);
   }
   return hi;
 }

@@ -19,11 +19,34 @@ namespace robots = naobox::robots;
 using planner::testing::Nao;
 using planner::testing::Pose;
 
-void BM_IkStep(benchmark::State& state) {
+// What one planner iteration pays for the IK: FK of the arm's links (the
+// rest of the body stands still), the Jacobian, the pseudo-inverse step;
+// the same chain and step as Orocos KDL's solvers are timed on
+// (docs/planner.md, "Performance").
+void IkStep(benchmark::State& state, const planner::IkOptions& options) {
+  const Eigen::VectorXd q = Pose("guard");
+  const robots::Limb& arm = Nao().limb(robots::LimbId::kRArm);
+  robots::Kinematics kin;
+  robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
+  for (auto _ : state) {
+    robots::ForwardKinematicsOfLinks(Nao(), q, arm.links, &kin);
+    const planner::IkStepResult r =
+        planner::IkStep(Nao(), kin, robots::LimbId::kRArm, q, Eigen::Vector3d(5e-4, 0, 0), options);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+void BM_IkStep(benchmark::State& s) { IkStep(s, {}); }
+void BM_IkStepDampedLeastSquares(benchmark::State& s) {
+  planner::IkOptions options;
+  options.method = planner::IkMethod::kDampedLeastSquares;
+  IkStep(s, options);
+}
+// The same with the whole body's FK (what the IK step cost before the
+// planner posed the arm alone).
+void BM_IkStepWholeBodyFk(benchmark::State& state) {
   const Eigen::VectorXd q = Pose("guard");
   robots::Kinematics kin;
   for (auto _ : state) {
-    // What one planner iteration pays for the IK: FK, the Jacobian, the SVD.
     robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
     const planner::IkStepResult r =
         planner::IkStep(Nao(), kin, robots::LimbId::kRArm, q, Eigen::Vector3d(5e-4, 0, 0));
@@ -31,20 +54,8 @@ void BM_IkStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_IkStep);
-
-void BM_IkStepDampedLeastSquares(benchmark::State& state) {
-  const Eigen::VectorXd q = Pose("guard");
-  robots::Kinematics kin;
-  planner::IkOptions options;
-  options.method = planner::IkMethod::kDampedLeastSquares;
-  for (auto _ : state) {
-    robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
-    const planner::IkStepResult r =
-        planner::IkStep(Nao(), kin, robots::LimbId::kRArm, q, Eigen::Vector3d(5e-4, 0, 0), options);
-    benchmark::DoNotOptimize(r.q.data());
-  }
-}
 BENCHMARK(BM_IkStepDampedLeastSquares);
+BENCHMARK(BM_IkStepWholeBodyFk);
 
 // The arm against the guarding defender: the contact query every planner
 // iteration and every feature-waypoint check makes, and the distance query

@@ -1,6 +1,7 @@
 #include "naobox/planner/collision.h"
 
 #include <algorithm>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,45 @@ TEST(CollisionTest, ContactsNameTheLinksAndRespectExclusions) {
   EXPECT_EQ(scene.FirstTouchedExcept({}), touched[0]);
   EXPECT_EQ(scene.FirstTouchedExcept({touched[0]}), touched[1]);
   EXPECT_EQ(scene.FirstTouchedExcept(touched), -1);
+}
+
+TEST(CollisionTest, TouchingLinksAnswersAsTheContactList) {
+  // Random right-arm poses against a guard at the Table I distance and
+  // closer: the path planners' question, answered from Contacts(0) and by
+  // TouchingLinks, must agree.
+  const robots::RobotModel& nao = Nao();
+  const Eigen::VectorXd guard = Pose("guard");
+  const robots::Limb& arm = nao.limb(robots::LimbId::kRArm);
+  const int head = nao.limb(robots::LimbId::kHead).tip_link;
+  const std::vector<int> striking = AttackingLinks(nao, robots::LimbId::kRArm);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int touching = 0;
+  for (double distance : {0.22, 0.25, testing::kTableDistance_m}) {
+    CollisionScene scene(nao, arm.links, nao, testing::BluePose(distance), guard);
+    for (int n = 0; n < 300; ++n) {
+      Eigen::VectorXd q = guard;
+      for (int d : arm.dofs) {
+        const robots::Joint& j = nao.dof_joint(d);
+        q[d] = j.lower_rad + unit(rng) * (j.upper_rad - j.lower_rad);
+      }
+      scene.SetMoving(testing::RedPose(), q);
+      bool target = false;
+      int other = -1;
+      for (const LinkContact& c : scene.Contacts(kTouchDistance_m)) {
+        if (c.fixed_link == head) {
+          target = target || std::find(striking.begin(), striking.end(), c.moving_link) != striking.end();
+        } else if (other < 0 || c.fixed_link < other) {
+          other = c.fixed_link;
+        }
+      }
+      const CollisionScene::Touching t = scene.TouchingLinks(head, striking);
+      EXPECT_EQ(t.target, target) << distance << " " << n;
+      EXPECT_EQ(t.other, other) << distance << " " << n;
+      touching += target || other >= 0;
+    }
+  }
+  EXPECT_GT(touching, 50);  // the poses do reach the defender
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+
+#include <Eigen/SVD>
 
 #include <gtest/gtest.h>
 
@@ -118,6 +121,47 @@ TEST(IkTest, StepsAreThePseudoInverseAndTheDampedSolution) {
   const Eigen::VectorXd damped =
       (J.transpose() * J + dls.damping_m * dls.damping_m * Eigen::MatrixXd::Identity(5, 5)).ldlt().solve(J.transpose() * dp);
   EXPECT_LT((limb_step(IkStep(Nao(), kin, robots::LimbId::kRArm, q, dp, dls)) - damped).norm(), 1e-12);
+}
+
+TEST(IkTest, StepsHaveTheDynamicSizeSvdsBits) {
+  // The step on stack-sized matrices against JacobiSVD<MatrixXd>, the
+  // planner's step before: plans depend on these bits (docs/planner.md,
+  // "Performance"). Random arm poses, some with a straight elbow.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const IkOptions options;
+  for (robots::LimbId limb : {robots::LimbId::kRArm, robots::LimbId::kLArm, robots::LimbId::kLLeg}) {
+    const auto& dofs = Nao().limb(limb).dofs;
+    for (int n = 0; n < 500; ++n) {
+      Eigen::VectorXd q = Pose("guard");
+      for (int d : dofs) {
+        const robots::Joint& j = Nao().dof_joint(d);
+        q[d] = j.lower_rad + unit(rng) * (j.upper_rad - j.lower_rad);
+      }
+      if (n % 5 == 0) q[dofs[3]] = 0.0;
+      robots::Kinematics kin;
+      robots::ForwardKinematics(Nao(), RedPose(), q, &kin);
+      const Eigen::Vector3d dp = 5e-4 * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+      const Eigen::MatrixXd J = StrikingPointJacobian(Nao(), kin, limb);
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      const Eigen::VectorXd& s = svd.singularValues();
+      Eigen::VectorXd s_inv = Eigen::VectorXd::Zero(s.size());
+      for (Eigen::Index i = 0; i < s.size(); ++i) {
+        if (s[i] > options.singular_value_floor_m) s_inv[i] = 1.0 / s[i];
+      }
+      const Eigen::VectorXd dq = svd.matrixV() * s_inv.asDiagonal() * (svd.matrixU().transpose() * dp);
+      IkOptions clamp = options;
+      clamp.skip_joints_past_limits = false;
+      const IkStepResult r = IkStep(Nao(), kin, limb, q, dp, clamp);
+      Eigen::VectorXd expected = q;
+      for (size_t i = 0; i < dofs.size(); ++i) {
+        const robots::Joint& j = Nao().dof_joint(dofs[i]);
+        expected[dofs[i]] = std::clamp(q[dofs[i]] + dq[static_cast<Eigen::Index>(i)], j.lower_rad, j.upper_rad);
+      }
+      robots::ApplyMimic(Nao(), &expected);
+      for (int d = 0; d < Nao().num_dofs(); ++d) EXPECT_EQ(r.q[d], expected[d]) << Nao().dof_name(d) << " " << n;
+    }
+  }
 }
 
 TEST(IkTest, NearASingularityDampingBoundsTheStep) {

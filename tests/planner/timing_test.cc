@@ -1,5 +1,6 @@
 #include "naobox/planner/timing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,6 +12,46 @@ namespace {
 constexpr double kLimit = 10.0 * std::numbers::pi / 180.0;
 // Rounding of s * (b - a) with |b - a| ~ 1 rad.
 constexpr double kRounding = 1e-12;
+
+// The curve's two bisections written out plainly (50 halvings each), as
+// they were before BezierCurve skipped the evaluations it can settle.
+double PlainCubic(double c1, double c2, double u) {
+  const double v = 1.0 - u;
+  return 3.0 * v * v * u * c1 + 3.0 * v * u * u * c2 + u * u * u;
+}
+double PlainProgress(const BezierCurve& c, double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (PlainCubic(c.p1.x(), c.p2.x(), mid) < t ? lo : hi) = mid;
+  }
+  return PlainCubic(c.p1.y(), c.p2.y(), 0.5 * (lo + hi));
+}
+double PlainInverse(const BezierCurve& c, double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (PlainProgress(c, mid) < s ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+TEST(TimingTest, CurvesGiveThePlainBisectionsBits) {
+  // The timing's samples depend on these bits: plans must not change.
+  const BezierCurve curves[] = {kCurveA, kCurveB, {{0.0, 0.0}, {1.0, 1.0}}, {{1.0, 0.0}, {0.0, 1.0}},
+                                {{0.3, 0.9}, {0.7, 0.2}}, {{-0.2, 0.5}, {1.3, 0.5}}};
+  for (const BezierCurve& c : curves) {
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i / 200.0;
+      const double s = PlainProgress(c, t);
+      EXPECT_EQ(c(t), s) << t;
+      EXPECT_EQ(c.Inverse(s), PlainInverse(c, s)) << s;
+      EXPECT_EQ(c.Inverse(t), PlainInverse(c, t)) << t;
+    }
+  }
+}
 
 TEST(TimingTest, CurvesRunFromZeroToOneAndHaveTheirShapes) {
   for (CurveType type : {CurveType::kA, CurveType::kB}) {

@@ -62,6 +62,15 @@ class CollisionScene {
   // `except`: a lower bound, 0 when only Bullet could tell.
   int FirstTouchedExcept(const std::vector<int>& except, double within_m,
                          std::vector<double>* slack_m) const;
+  // What a path planner asks after every step, answered as
+  // Contacts(kTouchDistance_m) would: whether a moving link in `from_links`
+  // touches `target`, and the first fixed link other than `target` (in link
+  // order) that any moving link touches (-1: none).
+  struct Touching {
+    bool target = false;
+    int other = -1;
+  };
+  Touching TouchingLinks(int target, const std::vector<int>& from_links) const;
   // Smallest signed distance from the moving links to `fixed_link`, or
   // max_distance_m when farther than that.
   double Distance(int fixed_link, double max_distance_m) const;
