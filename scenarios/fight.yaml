@@ -1,4 +1,4 @@
-# A bout: two autonomous boxers, a swarmer (red: presses, hooks, uppercuts and crosses, never blocks) against a counterpuncher (blue: blocks, jabs and crosses, keeps its distance), 3 rounds of 60 s, scored by the referee (docs/fight.md, docs/referee.md).
+# A bout: two autonomous boxers, a swarmer (red: presses, steps in with a punch, hooks, uppercuts and crosses, never blocks) against a counterpuncher (blue: blocks, jabs and crosses, keeps its distance), 3 rounds of 60 s, scored by the referee (docs/fight.md, docs/referee.md).
 name: fight
 seed: 1
 robots:

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "naobox/planner/ik.h"
 #include "naobox/planner/momentum_bound.h"
+#include "naobox/planner/whole_body.h"
 #include "naobox/robots/kinematics.h"
 #include "strikes.h"
 
@@ -24,6 +26,10 @@ constexpr double kBlockFraction = 0.5;
 constexpr int kBlockIkSteps = 60;
 constexpr double kBlockIkStep_m = 0.01;
 constexpr double kBlockTolerance_m = 0.005;
+// A step-and-strike's foot lands at least this far short of the opponent's
+// toes (m, along its torso's x): without it, from 0.29 m, a striker's foot
+// landed on the opponent's and it went down.
+constexpr double kToeClearance_m = 0.02;
 // Feet level within this (m, along the torso's x).
 constexpr double kLevelFeet_m = 0.01;
 // At most one step this often (s): a step takes 2 s, and one that could
@@ -57,6 +63,25 @@ double Distance(const arena::Arena& arena) {
   return d.norm();
 }
 
+// A candidate punch planned only as far as the choice needs: its path (the
+// status, the last raw waypoint, the attack direction), which the planner
+// settles before it extracts feature waypoints and times them. Raw timing,
+// no retract or follow-through, and one collision check per joint-space
+// move make that later part nearly free; the chosen punch is planned in
+// full when it starts (StrikeTracker::Start), from the same state.
+planner::PunchRequest PathOnly(planner::PunchRequest r) {
+  r.timing = planner::Timing::kNone;
+  r.retract = false;
+  r.follow_through_m = 0.0;
+  r.feature_check_resolution_rad = 1e3;  // every move one interval: its two ends checked
+  r.feature_clearance_m = 0.0;
+  return r;
+}
+Action PathOnly(Action a) {
+  a.punch.request = PathOnly(a.punch.request);
+  return a;
+}
+
 }  // namespace
 
 const std::vector<BoxerStyle>& BoxerStyles() {
@@ -69,6 +94,7 @@ const std::vector<BoxerStyle>& BoxerStyles() {
     swarmer.blocks = false;
     swarmer.keep_min_m = 0.25;  // but not into a clinch, where no punch is open
     swarmer.keep_max_m = 0.30;  // presses: steps in unless at hooking range
+    swarmer.step_strike_share = 1.0;  // and every step in carries a punch, when one is open
     BoxerStyle counter;
     counter.name = "counterpuncher";
     counter.aggression = 0.25;
@@ -122,18 +148,43 @@ Action Boxer::Block(const arena::Arena& arena, const Eigen::Vector3d& threatened
   return a;
 }
 
-// One step in or out. The step planner moves one foot (planner/whole_body.h):
-// from level feet the left foot steps kStep_m; from a staggered stance the
-// foot that closes it steps (in: the rear one forward, out: the front one
-// back), so that the feet never split further than one step.
-Action Boxer::Move(const arena::Arena& arena, bool in) const {
+// How far the left sole is ahead of the right (m, along the torso's x).
+double Boxer::LeftFootAhead(const arena::Arena& arena) const {
   const robots::RobotModel& model = arena.model(robot_);
   const arena::RobotState& me = arena.state(robot_);
   const auto foot_x = [&](robots::LimbId leg) {
     const int sole = model.limb(leg).tip_link;
     return (me.X_WB.inverse() * me.kin.X_WL[static_cast<size_t>(sole)].translation()).x();
   };
-  const double left_ahead = foot_x(robots::LimbId::kLLeg) - foot_x(robots::LimbId::kRLeg);  // m, torso frame
+  return foot_x(robots::LimbId::kLLeg) - foot_x(robots::LimbId::kRLeg);
+}
+
+// After `step`, from its stepping foot's toe to the nearer of the opponent's
+// toes (m, along its torso's x; the soles' footprints, planner/whole_body.h).
+double Boxer::ToeGap(const arena::Arena& arena, const planner::StepDef& step) const {
+  const arena::RobotState& me = arena.state(robot_);
+  Eigen::Vector3d forward = me.X_WB.linear().col(0);
+  forward.z() = 0.0;
+  forward.normalize();
+  const auto sole_x = [&](int robot, planner::Side side) {
+    const int sole = arena.model(robot).limb(planner::LegOf(side)).tip_link;
+    return forward.dot(arena.state(robot).kin.X_WL[static_cast<size_t>(sole)].translation());
+  };
+  const double my_toe =
+      sole_x(robot_, step.stepping) + step.step_m + planner::FootprintOf(arena.model(robot_), step.stepping).front_m;
+  double their_toe = std::numeric_limits<double>::infinity();  // their toes point back at it
+  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+    their_toe = std::min(their_toe, sole_x(1 - robot_, side) - planner::FootprintOf(arena.model(1 - robot_), side).front_m);
+  }
+  return their_toe - my_toe;
+}
+
+// One step in or out. The step planner moves one foot (planner/whole_body.h):
+// from level feet the left foot steps kStep_m; from a staggered stance the
+// foot that closes it steps (in: the rear one forward, out: the front one
+// back), so that the feet never split further than one step.
+Action Boxer::Move(const arena::Arena& arena, bool in) const {
+  const double left_ahead = LeftFootAhead(arena);
   Action a;
   a.kind = Action::Kind::kStep;
   a.robot = robot_;
@@ -214,6 +265,11 @@ std::optional<Action> Boxer::Decide(const arena::Arena& arena, const BoutView& b
   if ((distance < style_.keep_min_m || distance > style_.keep_max_m) && t + kTimeEps_s >= next_move_s_) {
     next_move_s_ = t + kMoveRetry_s;
     const bool in = distance > style_.keep_max_m;
+    // A step in (the opponent just out of its reach) may carry a punch; not
+    // held to recover_s: its fist leaves a second later, in the transfer.
+    if (in) {
+      if (std::optional<Action> strike = StepStrike(arena)) return strike;
+    }
     ++(in ? tally_.steps_in : tally_.steps_out);
     return Move(arena, in);
   }
@@ -239,50 +295,115 @@ std::optional<Action> Boxer::Decide(const arena::Arena& arena, const BoutView& b
   return punch;
 }
 
+// With probability step_strike_share, a step-and-strike if one is open. No
+// roll without a share: a style without step-and-strikes draws what it drew
+// before there were any.
+std::optional<Action> Boxer::StepStrike(const arena::Arena& arena) {
+  if (style_.step_strike_share <= 0.0 || Unit(rng_) >= style_.step_strike_share) return std::nullopt;
+  std::optional<Action> strike = ChooseStepStrike(arena);
+  if (strike) ++tally_.step_strikes;
+  return strike;
+}
+
 // Every punch of its repertoire (the straight ones straight or round the
-// guard) with either hand at the head and the torso, in a seeded order,
-// planned from now until kEnoughOpenings reach the target clear of the
-// guard: those compete on the momentum their arm could carry at contact
-// along the blow (planner/momentum_bound.h), times a seeded factor in
-// [0.8, 1.2] so that the choice varies.
-std::optional<Action> Boxer::ChoosePunch(const arena::Arena& arena) {
-  std::vector<Action> candidates;
+// guard) with either hand at the head and the torso, in a seeded order.
+std::vector<planner::PunchRequest> Boxer::Repertoire() {
+  std::vector<planner::PunchRequest> candidates;
   for (robots::LimbId arm : kArms) {
     for (planner::PunchKind kind : style_.kinds) {
       const bool straight = kind == planner::PunchKind::kJab || kind == planner::PunchKind::kCross;
       for (planner::PathPlanner path : {planner::PathPlanner::kStraight, planner::PathPlanner::kPotentialField}) {
         if (!straight && path != planner::PathPlanner::kStraight) continue;  // arcs are their own paths
         for (planner::Target target : kTargets) {
-          Action a;
-          a.kind = Action::Kind::kPunch;
-          a.robot = robot_;
-          a.index = -1;
-          a.at_s = arena.time_s();
-          a.punch.request.limb = arm;
-          a.punch.request.kind = kind;
-          a.punch.request.planner = path;
-          a.punch.request.target = target;
-          candidates.push_back(a);
+          planner::PunchRequest r;
+          r.limb = arm;
+          r.kind = kind;
+          r.planner = path;
+          r.target = target;
+          candidates.push_back(r);
         }
       }
     }
   }
   // Fisher-Yates on the generator's own bits: the same order with any standard library.
   for (size_t i = candidates.size(); i > 1; --i) std::swap(candidates[i - 1], candidates[rng_() % i]);
+  return candidates;
+}
+
+// A plan that reached the target, scored: the momentum its arm could carry
+// at the contact posture along the blow (planner/momentum_bound.h), times a
+// seeded factor in [0.8, 1.2] so that the choice varies.
+double Boxer::Score(const arena::Arena& arena, const Eigen::Isometry3d& X_WB, const planner::PunchPlan& plan,
+                    robots::LimbId arm) {
+  const robots::RobotModel& model = arena.model(robot_);
+  robots::ForwardKinematics(model, X_WB, plan.raw_waypoints.back(), &scratch_kin_);
+  const double bound =
+      planner::LimbMomentumBound(model, scratch_kin_, arm, plan.attack_direction_W, arena.servo(robot_).limit_rad_s())
+          .bound_kg_m_s;
+  return bound * (0.8 + 0.4 * Unit(rng_));
+}
+
+// The repertoire planned from now until kEnoughOpenings reach the target
+// clear of the guard; the best scored of those.
+std::optional<Action> Boxer::ChoosePunch(const arena::Arena& arena) {
   std::optional<Action> best;
   double best_score = 0.0;
   int open = 0;
-  const robots::RobotModel& model = arena.model(robot_);
-  robots::Kinematics kin;
-  for (const Action& a : candidates) {
+  Action a;
+  a.kind = Action::Kind::kPunch;
+  a.robot = robot_;
+  a.index = -1;
+  a.at_s = arena.time_s();
+  for (const planner::PunchRequest& request : Repertoire()) {
+    a.punch.request = request;
     if (CheckPunchAction(a, arena)) continue;  // out of reach
-    const planner::PunchPlan plan = PlanPunchAction(a, arena);
+    const planner::PunchPlan plan = PlanPunchAction(PathOnly(a), arena);
     if (plan.status != planner::PlanStatus::kReachedTarget) continue;  // the guard is in the way
-    robots::ForwardKinematics(model, arena.state(robot_).X_WB, plan.raw_waypoints.back(), &kin);
-    const double bound = planner::LimbMomentumBound(model, kin, a.punch.request.limb, plan.attack_direction_W,
-                                                    arena.servo(robot_).limit_rad_s())
-                             .bound_kg_m_s;
-    const double score = bound * (0.8 + 0.4 * Unit(rng_));
+    const double score = Score(arena, arena.state(robot_).X_WB, plan, request.limb);
+    if (!best || score > best_score) {
+      best = a;
+      best_score = score;
+    }
+    if (++open >= kEnoughOpenings) break;
+  }
+  return best;
+}
+
+// The same choice for a step-and-strike: the punching side's foot steps
+// forward (lead same: the other lead turns the torso into the opponent's
+// guard, docs/results.md) and each punch is planned from where the body will
+// be when the fist arrives. From level feet either foot steps kStep_m; from
+// a staggered stance only the rear one, up level with the other (as Move),
+// so that the feet never split further than one step. One step plan per foot.
+std::optional<Action> Boxer::ChooseStepStrike(const arena::Arena& arena) {
+  std::optional<Action> best;
+  double best_score = 0.0;
+  int open = 0;
+  const double left_ahead = LeftFootAhead(arena);
+  const bool level = std::abs(left_ahead) < kLevelFeet_m;
+  std::optional<planner::StepPlan> steps[2];  // per arm (kArms' order): its foot's step
+  Action a;
+  a.kind = Action::Kind::kStepStrike;
+  a.robot = robot_;
+  a.index = -1;
+  a.at_s = arena.time_s();
+  a.step_strike.lead_same = true;
+  for (const planner::PunchRequest& request : Repertoire()) {
+    const bool left = request.limb == robots::LimbId::kLArm;
+    const bool rear = left ? left_ahead < 0.0 : left_ahead > 0.0;
+    if (!level && !rear) continue;
+    a.step_strike.punch = request;
+    a.step_strike.step.stepping = left ? planner::Side::kLeft : planner::Side::kRight;
+    a.step_strike.step.step_m = level ? kStep_m : std::abs(left_ahead);
+    const size_t side = left ? 0 : 1;
+    if (ToeGap(arena, a.step_strike.step) < kToeClearance_m) continue;  // it would tread on the opponent's feet
+    if (!steps[side]) steps[side] = PlanStepOfStepStrike(a, arena);
+    if (steps[side]->status != planner::StepStatus::kOk) continue;
+    Action path_only = a;
+    path_only.step_strike.punch = PathOnly(request);
+    const StepStrikePlan plan = PlanStepStrikeAction(path_only, arena, &*steps[side]);
+    if (plan.punch.status != planner::PlanStatus::kReachedTarget) continue;
+    const double score = Score(arena, plan.step.X_WB[plan.k_contact], plan.punch, request.limb);
     if (!best || score > best_score) {
       best = a;
       best_score = score;

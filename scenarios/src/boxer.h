@@ -1,18 +1,23 @@
 // Internal to scenarios: an autonomous boxer (fight mode, docs/fight.md).
 // Every decide_every_s it looks at what a robot could perceive (the
 // opponent's link poses, their motion since its last look, the distance, its
-// own state) and chooses: block, step in or out, throw a punch, or keep its
-// guard. It never sees the opponent's plans. Deterministic given its seed.
+// own state) and chooses: block, step in or out (a step in may carry a
+// punch: a step-and-strike), throw a punch, or keep its guard. It never sees
+// the opponent's plans. Deterministic given its seed.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "naobox/arena/arena.h"
+#include "naobox/planner/punch.h"
+#include "naobox/planner/whole_body.h"
+#include "naobox/robots/kinematics.h"
 #include "naobox/scenarios/scenario.h"
 
 namespace naobox::scenarios {
@@ -26,6 +31,7 @@ struct BoutView {
 // What it chose, for the report: counts per decision.
 struct BoxerTally {
   int punches = 0, blocks = 0, steps_in = 0, steps_out = 0, guards = 0;
+  int step_strikes = 0;  // steps in that carried a punch (not in punches or steps_in)
   int no_opening = 0;  // decided to throw, but no punch was open (every plan blocked or out of reach)
 };
 
@@ -41,7 +47,14 @@ class Boxer {
   const BoxerTally& tally() const { return tally_; }
 
  private:
+  std::vector<planner::PunchRequest> Repertoire();
+  double Score(const arena::Arena& arena, const Eigen::Isometry3d& X_WB, const planner::PunchPlan& plan,
+               robots::LimbId arm);
   std::optional<Action> ChoosePunch(const arena::Arena& arena);
+  std::optional<Action> StepStrike(const arena::Arena& arena);
+  std::optional<Action> ChooseStepStrike(const arena::Arena& arena);
+  double LeftFootAhead(const arena::Arena& arena) const;
+  double ToeGap(const arena::Arena& arena, const planner::StepDef& step) const;
   Action Guard() const;
   Action Block(const arena::Arena& arena, const Eigen::Vector3d& threatened, const Eigen::Vector3d& fist_ahead) const;
   Action Move(const arena::Arena& arena, bool in) const;
@@ -59,6 +72,7 @@ class Boxer {
   std::optional<Eigen::Vector3d> last_fists_[2];
   double last_look_s_ = 0.0;
   BoxerTally tally_;
+  robots::Kinematics scratch_kin_;  // Score's, kept to save its allocations
 };
 
 }  // namespace naobox::scenarios

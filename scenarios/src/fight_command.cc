@@ -57,7 +57,8 @@ struct Bout {
   referee::MatchResult result;
   std::string line;
   std::array<double, 2> clean_impulse_n_s = {0.0, 0.0};  // summed over its clean hits
-  std::array<int, 2> punches = {0, 0};
+  std::array<int, 2> punches = {0, 0};       // every strike
+  std::array<int, 2> step_strikes = {0, 0};  // of those, the step-and-strikes
   double simulated_s = 0.0, wall_s = 0.0;
   std::string error;  // a physics failure
 };
@@ -126,7 +127,6 @@ int RunFightCommand(const FightCommandOptions& options, std::ostream& out, std::
       Simulation sim(scenarios[i]);
       const arena::StepStatus status = sim.RunToEnd();
       if (!status.ok) b.error = status.error;
-      if (!status.ok) b.error = status.error;
       b.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       b.simulated_s = sim.arena().time_s();
       const referee::Referee match = *sim.Match();
@@ -136,7 +136,10 @@ int RunFightCommand(const FightCommandOptions& options, std::ostream& out, std::
           b.clean_impulse_n_s[static_cast<size_t>(e.robot)] += e.impulse_n_s;
         }
       }
-      for (const StrikeRecord& s : sim.strikes()) ++b.punches[static_cast<size_t>(s.robot)];
+      for (const StrikeRecord& s : sim.strikes()) {
+        ++b.punches[static_cast<size_t>(s.robot)];
+        if (s.kind == "step_strike") ++b.step_strikes[static_cast<size_t>(s.robot)];
+      }
       b.line = referee::ResultLine(b.result);
       if (!options.quiet && !options.json) {
         const std::lock_guard<std::mutex> lock(print);
@@ -159,7 +162,7 @@ int RunFightCommand(const FightCommandOptions& options, std::ostream& out, std::
     names[r] = boxer ? boxer->name : "scripted";
   }
   struct Tally {
-    int wins = 0, ko = 0, tko = 0, decision = 0, clean_hits = 0, punches = 0;
+    int wins = 0, ko = 0, tko = 0, decision = 0, clean_hits = 0, punches = 0, step_strikes = 0;
     double clean_impulse = 0.0;
   };
   std::array<Tally, 2> tally;
@@ -177,6 +180,7 @@ int RunFightCommand(const FightCommandOptions& options, std::ostream& out, std::
       tally[r].clean_hits += b.result.clean_hits[r];
       tally[r].clean_impulse += b.clean_impulse_n_s[r];
       tally[r].punches += b.punches[r];
+      tally[r].step_strikes += b.step_strikes[r];
     }
     if (b.result.winner >= 0) {
       Tally& t = tally[static_cast<size_t>(b.result.winner)];
@@ -211,6 +215,7 @@ int RunFightCommand(const FightCommandOptions& options, std::ostream& out, std::
                          {"tko", t.tko},
                          {"decisions", t.decision},
                          {"punches_per_bout", t.punches / n},
+                         {"step_strikes_per_bout", t.step_strikes / n},
                          {"clean_hits_per_bout", t.clean_hits / n},
                          {"mean_clean_impact_n_s", t.clean_hits > 0 ? Json(t.clean_impulse / t.clean_hits) : Json(nullptr)}});
     }
@@ -220,13 +225,13 @@ int RunFightCommand(const FightCommandOptions& options, std::ostream& out, std::
   } else {
     char row[200];
     out << "naobox fight: " << bouts.size() << " bouts, " << names[0] << " (red) against " << names[1] << " (blue)\n";
-    std::snprintf(row, sizeof row, "%-16s %5s %4s %4s %9s %14s %16s %22s\n", "style", "wins", "KO", "TKO", "decision",
-                  "punches/bout", "clean hits/bout", "mean clean impact N s");
+    std::snprintf(row, sizeof row, "%-16s %5s %4s %4s %9s %14s %19s %16s %22s\n", "style", "wins", "KO", "TKO",
+                  "decision", "punches/bout", "step-strikes/bout", "clean hits/bout", "mean clean impact N s");
     out << row;
     for (size_t r = 0; r < 2; ++r) {
       const Tally& t = tally[r];
-      std::snprintf(row, sizeof row, "%-16s %5d %4d %4d %9d %14.1f %16.1f %22.3f\n", names[r].c_str(), t.wins, t.ko,
-                    t.tko, t.decision, t.punches / n, t.clean_hits / n,
+      std::snprintf(row, sizeof row, "%-16s %5d %4d %4d %9d %14.1f %19.1f %16.1f %22.3f\n", names[r].c_str(), t.wins,
+                    t.ko, t.tko, t.decision, t.punches / n, t.step_strikes / n, t.clean_hits / n,
                     t.clean_hits > 0 ? t.clean_impulse / t.clean_hits : 0.0);
       out << row;
     }

@@ -600,6 +600,7 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
       const BoxerTally& n = m.boxers[r]->tally();
       fight[kRobotNames[r]] = {{"style", m.boxers[r]->style().name},
                                {"punches", n.punches},
+                               {"step_strikes", n.step_strikes},
                                {"blocks", n.blocks},
                                {"steps_in", n.steps_in},
                                {"steps_out", n.steps_out},

@@ -104,48 +104,62 @@ std::optional<planner::PunchPlan> CheckPunchAction(const Action& action, const a
   return planner::CheckPunch(arena.model(action.robot), me.X_WB, me.q, setup.opponent, setup.request);
 }
 
+planner::StepPlan PlanStepOfStepStrike(const Action& action, const arena::Arena& arena) {
+  const int r = action.robot;
+  const arena::RobotState& me = arena.state(r);
+  planner::StepDef step = action.step_strike.step;
+  step.tick_s = arena.def().servo.tick_s;
+  step.max_step_deg = arena.def().servo.max_step_deg;
+  step.speed_limit_rad_s = arena.servo(r).limit_rad_s();
+  return planner::PlanStep(arena.model(r), me.X_WB, me.q, step);
+}
+
+// Plan the punch from where the body will be when the fist arrives (the
+// middle of the transfer): the body moves on while the arm strikes, and it
+// is at contact that the path must clear the guard. The punch starts its
+// own time to contact earlier.
+StepStrikePlan PlanStepStrikeAction(const Action& action, const arena::Arena& arena, const planner::StepPlan* step) {
+  const int r = action.robot;
+  const robots::RobotModel& model = arena.model(r);
+  const arena::RobotState& me = arena.state(r);
+  const double tick = arena.def().servo.tick_s;
+  const robots::LimbId limb = action.step_strike.punch.limb;
+  StepStrikePlan plan;
+  plan.step = step ? *step : PlanStepOfStepStrike(action, arena);
+  if (plan.step.status != planner::StepStatus::kOk) return plan;
+  planner::PunchRequest request = action.step_strike.punch;
+  request.tick_s = tick;
+  request.max_step_deg = arena.def().servo.max_step_deg;
+  request.speed_limit_rad_s = arena.servo(r).limit_rad_s();
+  const arena::RobotState& them = arena.state(1 - r);
+  const planner::OpponentGeometry opponent{&arena.model(1 - r), them.X_WB, them.q};
+  const double t_contact = 0.5 * (plan.step.transfer_start_s + plan.step.transfer_end_s);
+  plan.k_contact = std::min(plan.step.trajectory.samples.size() - 1, static_cast<size_t>(std::lround(t_contact / tick)));
+  Eigen::VectorXd q_at_contact = plan.step.trajectory.samples[plan.k_contact];
+  for (int d : model.limb(limb).dofs) q_at_contact[d] = me.q[d];
+  plan.punch = planner::PlanPunch(model, plan.step.X_WB[plan.k_contact], q_at_contact, opponent, request);
+  if (plan.punch.ok()) {
+    const double ticks = TicksToContact(plan.punch);
+    plan.k_punch = static_cast<size_t>(std::max(0.0, static_cast<double>(plan.k_contact) - ticks));
+  }
+  return plan;
+}
+
 // The step (legs) and the punch (arm) as one trajectory, timed so that the
 // fist arrives in the middle of the weight transfer, when the body moves
 // forward fastest.
 void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, StrikeRecord* record) {
   const int r = action.robot;
-  const StepStrikeAction& ss = action.step_strike;
   const robots::RobotModel& model = arena->model(r);
-  const arena::RobotState& me = arena->state(r);
   const double tick = arena->def().servo.tick_s;
-  const robots::LimbId limb = ss.punch.limb;
-  planner::StepDef step = ss.step;
-  step.tick_s = tick;
-  step.max_step_deg = arena->def().servo.max_step_deg;
-  step.speed_limit_rad_s = arena->servo(r).limit_rad_s();
-  const planner::StepPlan step_plan = planner::PlanStep(model, me.X_WB, me.q, step);
+  const StepStrikePlan plan = PlanStepStrikeAction(action, *arena);
+  const planner::StepPlan& step_plan = plan.step;
+  const planner::PunchPlan& punch = plan.punch;
+  const size_t k_punch = plan.k_punch;
   if (step_plan.status != planner::StepStatus::kOk) {
     record->plan_status = planner::StepStatusName(step_plan.status);
     record->note = step_plan.message;
     return;
-  }
-
-  // Plan the punch from where the body will be when the fist arrives (the
-  // middle of the transfer): the body moves on while the arm strikes, and it
-  // is at contact that the path must clear the guard. The punch starts its
-  // own time to contact earlier.
-  planner::PunchRequest request = ss.punch;
-  request.tick_s = tick;
-  request.max_step_deg = arena->def().servo.max_step_deg;
-  request.speed_limit_rad_s = arena->servo(r).limit_rad_s();
-  const arena::RobotState& them = arena->state(1 - r);
-  const planner::OpponentGeometry opponent{&arena->model(1 - r), them.X_WB, them.q};
-  const double t_contact = 0.5 * (step_plan.transfer_start_s + step_plan.transfer_end_s);
-  const size_t k_contact = std::min(step_plan.trajectory.samples.size() - 1,
-                                    static_cast<size_t>(std::lround(t_contact / tick)));
-  Eigen::VectorXd q_at_contact = step_plan.trajectory.samples[k_contact];
-  for (int d : model.limb(limb).dofs) q_at_contact[d] = me.q[d];
-  const planner::PunchPlan punch =
-      planner::PlanPunch(model, step_plan.X_WB[k_contact], q_at_contact, opponent, request);
-  size_t k_punch = 0;
-  if (punch.ok()) {
-    const double ticks = TicksToContact(punch);
-    k_punch = static_cast<size_t>(std::max(0.0, static_cast<double>(k_contact) - ticks));
   }
   RecordPlan(punch, record);
   if (!punch.ok()) return;

@@ -8,6 +8,7 @@
 
 #include "naobox/arena/arena.h"
 #include "naobox/planner/punch.h"
+#include "naobox/planner/whole_body.h"
 #include "naobox/scenarios/scenario.h"
 #include "naobox/scenarios/simulation.h"
 
@@ -17,6 +18,20 @@ namespace naobox::scenarios {
 planner::PunchPlan PlanPunchAction(const Action& action, const arena::Arena& arena);
 // ... or only checked (planner::CheckPunch): the refusal, or nothing.
 std::optional<planner::PunchPlan> CheckPunchAction(const Action& action, const arena::Arena& arena);
+
+// A step_strike action planned from the arena's current state: its step,
+// and its punch from where the body will be when the fist arrives (the
+// middle of the weight transfer). `step`: that step already planned (by
+// PlanStepOfStepStrike from the same state), to try several punches on it.
+struct StepStrikePlan {
+  planner::StepPlan step;
+  planner::PunchPlan punch;  // planned only when the step is
+  size_t k_contact = 0;      // the step's tick at which the fist is to arrive
+  size_t k_punch = 0;        // ... and at which the punch starts
+};
+planner::StepPlan PlanStepOfStepStrike(const Action& action, const arena::Arena& arena);
+StepStrikePlan PlanStepStrikeAction(const Action& action, const arena::Arena& arena,
+                                    const planner::StepPlan* step = nullptr);
 
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick);

@@ -1,8 +1,11 @@
 // Fight mode's speed (issue 13: a bout at least 3x faster than real time
 // without frames): scenarios/fight.yaml shortened to one 20 s round, both
-// boxers deciding, no frames. real_time_factor = simulated s per wall s;
-// BM_BoutIdle is the same bout with both boxers' aggression 0 (physics and
-// perception only), so the difference is what the decisions cost.
+// boxers deciding, no frames. real_time_factor = simulated s per s of CPU
+// time (Google Benchmark's rate counters divide by it: on a shared machine
+// it is steadier than the wall clock, and the same on an idle one);
+// BM_BoutIdle is the same bout with both boxers' aggression 0, no blocks
+// and no step-and-strikes (physics, perception and plain steps only), so
+// the difference is what the decisions cost.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -23,7 +26,7 @@ Scenario Bout(bool idle) {
                                   {"round_s", {"fight", "round_s"}, "20"},
                                   {"frames", {"output", "frames"}, "false"}};
   if (idle) {
-    o.push_back({"red", {"fight", "red"}, "{style: swarmer, aggression: 0}"});
+    o.push_back({"red", {"fight", "red"}, "{style: swarmer, aggression: 0, step_strike_share: 0}"});
     o.push_back({"blue", {"fight", "blue"}, "{style: counterpuncher, aggression: 0, blocks: false}"});
   }
   return LoadScenarioWithOverrides(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/fight.yaml", o);

@@ -1,6 +1,8 @@
 // Fight mode: scenarios/fight.yaml's two autonomous boxers, shortened to
 // one round, decide for themselves (both act, differently per seed), the
 // same seed gives the same report to the byte, and the referee decides.
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -101,11 +103,72 @@ TEST(Fight, AScriptedRobotFollowsItsActionsAgainstABoxer) {
   EXPECT_TRUE(blue_struck);
 }
 
+// A swarmer just out of reach (0.31 m, keeping at most 0.30) against a
+// scripted robot in guard: its first decision is a step in, and with
+// step_strike_share 1 that step carries a punch, executed as a scripted
+// step_strike is (the fist lands in the weight transfer); with 0 it is a
+// plain step.
+Json StepInReport(const std::string& share) {
+  const std::string yaml =
+      "name: step_in\n"
+      "robots: {distance_m: 0.31, red: {pose: guard}, blue: {pose: guard}}\n"
+      "fight: {rounds: 1, round_s: 3, red: {style: swarmer, keep_max_m: 0.30, step_strike_share: " + share + "}}\n";
+  Simulation sim(ParseScenario(yaml, std::string(NAOBOX_SOURCE_DIR) + "/scenarios/step_in.yaml"));
+  EXPECT_TRUE(sim.RunToEnd().ok);
+  return Json::parse(sim.ReportJson());
+}
+
+TEST(Fight, ABoxerJustOutOfReachStepsInWithAStrike) {
+  const Json report = StepInReport("1");
+  const Json& red = report["fight"]["red"];
+  EXPECT_EQ(red["step_strikes"], 1) << red.dump();
+  EXPECT_EQ(red["steps_in"], 0) << red.dump();
+  std::vector<Json> step_strikes;
+  for (const Json& s : report["strikes"]) {
+    if (s["kind"] == "step_strike") step_strikes.push_back(s);
+  }
+  ASSERT_EQ(step_strikes.size(), 1u) << report["strikes"].dump();
+  const Json& s = step_strikes[0];
+  EXPECT_EQ(s["robot"], "red");
+  EXPECT_EQ(s["at_s"].get<double>(), 0.0);
+  EXPECT_TRUE(s["planned"].get<bool>()) << s.dump();
+  EXPECT_EQ(s["plan_status"], "reached_target");
+  // It reached blue, in the weight transfer: the shift (0.6 s) and the
+  // swing (0.5 s) come first, the transfer takes 0.6 s.
+  ASSERT_FALSE(s["t_contact_s"].is_null()) << s.dump();
+  EXPECT_GE(s["t_contact_s"].get<double>(), 1.1) << s.dump();
+  EXPECT_LE(s["t_contact_s"].get<double>(), 1.8) << s.dump();
+  EXPECT_GT(s["impact_impulse_kg_m_s"].get<double>(), 0.05) << s.dump();
+  // And the striker stays up.
+  EXPECT_EQ(report["match"]["result"]["knockdowns"][0], 0);
+}
+
+TEST(Fight, WithoutAShareTheStepInIsAPlainStep) {
+  const Json report = StepInReport("0");
+  const Json& red = report["fight"]["red"];
+  EXPECT_EQ(red["step_strikes"], 0) << red.dump();
+  EXPECT_EQ(red["steps_in"], 1) << red.dump();
+  for (const Json& s : report["strikes"]) EXPECT_NE(s["kind"], "step_strike");
+}
+
 }  // namespace
 }  // namespace naobox::scenarios
 
 namespace naobox::scenarios {
 namespace {
+
+// The step_strike_share out of range: one message naming the file and the field, exit 2.
+TEST(FightCommand, AShareOutOfRangeIsBadInput) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "naobox_fight_share.yaml";
+  std::ofstream(file) << "name: share\nfight: {red: {style: swarmer, step_strike_share: 1.5}}\n";
+  const std::string path = file.string();
+  const char* argv[] = {"naobox", "validate", path.c_str()};
+  std::ostringstream o, e;
+  EXPECT_EQ(RunCommandLine(3, argv, o, e), kExitBadInput);
+  EXPECT_NE(e.str().find(path), std::string::npos) << e.str();
+  EXPECT_NE(e.str().find("fight.red.step_strike_share: must be in [0, 1]"), std::string::npos) << e.str();
+  std::filesystem::remove(file);
+}
 
 int FightCommand(std::vector<std::string> args, std::string* out, std::string* err) {
   args.insert(args.begin(), {"naobox", "fight"});

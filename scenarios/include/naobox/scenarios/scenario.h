@@ -117,6 +117,10 @@ struct BoxerStyle {
   // Guard height: added to both ShoulderPitch angles of the guard (deg;
   // negative raises the fists).
   double guard_pitch_deg = 0.0;
+  // Of its steps in, the share that carry a punch (a step-and-strike: the
+  // punching side's foot steps, the fist lands in the weight transfer),
+  // when one is open from there.
+  double step_strike_share = 0.0;
 };
 // The named styles: "swarmer" (presses, throws hooks and uppercuts often,
 // never blocks) and "counterpuncher" (keeps its distance, blocks, throws
