@@ -394,15 +394,14 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
       a->push.impulse_n_s[i] =
           r.Number(impulse[i], pf + ".impulse_n_s[" + std::to_string(i) + "]", PushAction::kImpulseRange);
     }
-    if (push_node["link"]) {
-      a->push.link = r.String(push_node["link"], pf + ".link");
-      if (model.FindLink(a->push.link) < 0) {
-        std::vector<std::string> names;
-        for (const robots::Link& link : model.links()) names.push_back(link.name);
-        r.Fail(push_node["link"], pf + ".link",
-               "unknown link '" + input::Printable(a->push.link) + "' of " + model.source() +
-                   input::DidYouMean(a->push.link, names));
-      }
+    if (push_node["link"]) a->push.link = r.String(push_node["link"], pf + ".link");
+    // The default too: another URDF may have no "torso".
+    if (model.FindLink(a->push.link) < 0) {
+      std::vector<std::string> names;
+      for (const robots::Link& link : model.links()) names.push_back(link.name);
+      r.Fail(push_node["link"] ? push_node["link"] : push_node, pf + ".link",
+             "unknown link '" + input::Printable(a->push.link) + "' of " + model.source() +
+                 input::DidYouMean(a->push.link, names));
     }
   }
 }
