@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 
@@ -492,6 +493,43 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   plan.X_WB = std::move(b.X_WB());
   plan.com_W = std::move(b.com());
   return plan;
+}
+
+std::vector<Footstep> PlanFootsteps(double left_m, double right_m, double move_m, double max_split_m,
+                                    Side lead) {
+  if (!(max_split_m > 0.0)) throw std::invalid_argument("PlanFootsteps: max_split_m must be > 0");
+  // A foot closer than this to where it is sent does not step.
+  constexpr double kArrived_m = 1e-6;
+  if (std::abs(move_m) <= kArrived_m && std::abs(left_m - right_m) <= kArrived_m) return {};
+  double at[2] = {left_m, right_m};
+  const double goal[2] = {left_m + move_m, right_m + move_m};
+  const auto index = [](Side s) { return s == Side::kLeft ? 0 : 1; };
+  // The foot that leads from a staggered stance: behind when going forward.
+  Side foot = lead;
+  if (std::abs(left_m - right_m) > kArrived_m) {
+    const bool left_behind = left_m < right_m;
+    foot = left_behind == (move_m > 0) ? Side::kLeft : Side::kRight;
+  }
+  // Even steps: the split that covers the distance in as few as the limit
+  // allows, rather than full ones and a short last.
+  const double split =
+      std::abs(move_m) <= kArrived_m ? max_split_m : std::abs(move_m) / std::ceil(std::abs(move_m) / max_split_m - 1e-9);
+  std::vector<Footstep> steps;
+  // Each pass moves one foot to its goal or as far as the split allows; a
+  // pass that moves nothing is the other foot's turn. Both at their goals in
+  // at most |move_m| / max_split_m + 2 steps.
+  const int most = static_cast<int>(std::ceil(std::abs(move_m) / max_split_m)) + 4;
+  for (int pass = 0; pass < 2 * most; ++pass) {
+    const int i = index(foot), other = 1 - i;
+    if (std::abs(at[0] - goal[0]) <= kArrived_m && std::abs(at[1] - goal[1]) <= kArrived_m) break;
+    const double to = std::clamp(goal[i], at[other] - split, at[other] + split);
+    if (std::abs(to - at[i]) > kArrived_m) {
+      steps.push_back({foot, to});
+      at[i] = to;
+    }
+    foot = Other(foot);
+  }
+  return steps;
 }
 
 // A kicking foot in the air only leans towards flat: the Nao's ankle roll

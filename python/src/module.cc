@@ -260,6 +260,7 @@ const char* ActionKind(const scenarios::Action& a) {
     case scenarios::Action::Kind::kStepStrike: return "step_strike";
     case scenarios::Action::Kind::kKick: return "kick";
     case scenarios::Action::Kind::kStep: return "step";
+    case scenarios::Action::Kind::kMove: return "move";
     case scenarios::Action::Kind::kPush: return "push";
   }
   return "?";

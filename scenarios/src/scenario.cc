@@ -307,22 +307,33 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
   if (node["retract"]) request->retract = r.Bool(node["retract"], field + ".retract");
 }
 
-// What an action does (pose, joints_deg, punch, step_strike, kick, step, push), into `a`.
+// The keys that name what an action does: exactly one per action.
+const std::vector<std::string> kActionKinds = {"pose", "punch", "step_strike", "kick", "step", "move", "push"};
+
+// An action's keys besides its kind's: the pose's joint changes.
+std::vector<std::string> ActionKeys(std::vector<std::string> keys) {
+  keys.insert(keys.end(), {"joints_deg", "joints_offset_deg"});
+  keys.insert(keys.end(), kActionKinds.begin(), kActionKinds.end());
+  return keys;
+}
+
+// What an action does (pose, joints_deg, punch, step_strike, kick, step, move, push), into `a`.
 void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& field,
                     const robots::RobotModel& model, Action* a) {
   int kinds = 0;
-  for (const char* k : {"pose", "punch", "step_strike", "kick", "step", "push"}) kinds += an[k] ? 1 : 0;
+  for (const std::string& k : kActionKinds) kinds += an[k] ? 1 : 0;
   if (an["joints_deg"] && !an["pose"] && kinds == 0) kinds = 1;
   if (an["joints_offset_deg"] && !an["pose"] && kinds == 0) {
     r.Fail(an["joints_offset_deg"], field + ".joints_offset_deg", "needs a pose to be offset from (pose: guard, ...)");
   }
   if (kinds != 1) {
-    r.Fail(an, field, "needs exactly one of pose (or joints_deg), punch, step_strike, kick, step, push");
+    r.Fail(an, field, "needs exactly one of pose (or joints_deg), " +
+                          input::JoinNames({kActionKinds.begin() + 1, kActionKinds.end()}));
   }
+  bool other_kind = false;  // than a pose
+  for (const std::string& k : kActionKinds) other_kind = other_kind || (k != "pose" && an[k]);
   for (const char* key : {"joints_deg", "joints_offset_deg"}) {
-    if (an[key] && (an["punch"] || an["step_strike"] || an["kick"] || an["step"] || an["push"])) {
-      r.Fail(an[key], field + "." + key, "goes with a pose action only");
-    }
+    if (an[key] && other_kind) r.Fail(an[key], field + "." + key, "goes with a pose action only");
   }
   if (an["pose"] || an["joints_deg"]) {
     a->kind = Action::Kind::kPose;
@@ -381,6 +392,21 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
                           : planner::Side::kRight;
     }
     if (step_node["forward_m"]) step.step_m = r.Number(step_node["forward_m"], pf + ".forward_m", StepAction::kForwardRange);
+  } else if (const YAML::Node move_node = an["move"]) {
+    a->kind = Action::Kind::kMove;
+    const std::string pf = field + ".move";
+    r.RequireMap(move_node, pf, {"forward_m", "stride_m", "lead"});
+    MoveAction& move = a->move;
+    if (!move_node["forward_m"]) r.Fail(move_node, pf + ".forward_m", "required: how far to walk, in m (< 0: back)");
+    move.forward_m = r.Number(move_node["forward_m"], pf + ".forward_m", MoveAction::kForwardRange);
+    if (std::abs(move.forward_m) < 0.001) {
+      r.Fail(move_node["forward_m"], pf + ".forward_m", "moves less than 1 mm: leave the action out");
+    }
+    if (move_node["stride_m"]) move.stride_m = r.Number(move_node["stride_m"], pf + ".stride_m", MoveAction::kStrideRange);
+    if (move_node["lead"]) {
+      move.lead = r.Choice(move_node["lead"], pf + ".lead", "lead", {"left", "right"}) == "left" ? planner::Side::kLeft
+                                                                                              : planner::Side::kRight;
+    }
   } else if (const YAML::Node push_node = an["push"]) {
     a->kind = Action::Kind::kPush;
     const std::string pf = field + ".push";
@@ -836,7 +862,7 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       const YAML::Node an = n[i];
       const std::string field = "actions[" + std::to_string(i) + "]";
       r.Record(field, an);
-      r.RequireMap(an, field, {"at_s", "robot", "pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step", "push"});
+      r.RequireMap(an, field, ActionKeys({"at_s", "robot"}));
       Action a;
       a.index = static_cast<int>(i);
       if (!an["at_s"]) r.Fail(an, field + ".at_s", "required: when the action starts, in s");
@@ -925,7 +951,7 @@ Action ParseCommand(const Scenario& scenario, int robot, double at_s, const std:
   } catch (const YAML::Exception& e) {
     r.Fail(e.mark, "", "YAML syntax: " + e.msg);
   }
-  r.RequireMap(node, "command", {"pose", "joints_deg", "joints_offset_deg", "punch", "step_strike", "kick", "step", "push"});
+  r.RequireMap(node, "command", ActionKeys({}));
   const RobotSpec& spec = scenario.robots[robot];
   const std::shared_ptr<const robots::RobotModel> model =
       spec.model ? spec.model : std::make_shared<const robots::RobotModel>(robots::RobotModel::LoadFile(spec.urdf));

@@ -104,15 +104,36 @@ Json StartJitterJson(const StartJitter& jitter, const StartDraws& draws,
   return j;
 }
 
-// A step action: its plan, and where the foot came to rest against where it
-// was planned to (measured kStepSettle_s after the plan ends).
+// A step (a step action's, or one of a move's): its plan, and where the foot
+// came to rest against where it was planned to (measured kStepSettle_s after
+// the plan ends).
 struct StepRecord {
-  const Action* action = nullptr;
+  int robot = 0;
+  double at_s = 0.0;
+  planner::StepDef def;  // the foot and how far
+  int move = -1;         // the move it is part of (MoveRecord's index), or -1
   std::string plan_status;
   std::string note;
   double t_end_s = 0.0;  // the plan's last tick
   Eigen::Vector3d planned_W = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> landed_W;
+};
+
+// A move action: its footsteps, each planned from the measured state when
+// the last one's plan ends, and where the robot stood at the end against
+// where it was sent. Places are the midpoint of the two soles.
+struct MoveRecord {
+  const Action* action = nullptr;
+  Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();   // the place at the start
+  Eigen::Vector3d forward_W = Eigen::Vector3d::UnitX();  // the floor forward at the start
+  std::vector<planner::Footstep> footsteps;  // along forward_W from origin_W
+  size_t next = 0;                            // the next footstep to take
+  double next_at_s = 0.0;                     // when: the last one's plan end
+  std::string status = "moving";              // then ok, step_failed, interrupted
+  std::string note;
+  double end_s = 0.0;
+  std::optional<Eigen::Vector3d> reached_W;
+  Eigen::Vector3d planned_W() const { return origin_W + action->move.forward_m * forward_W; }
 };
 constexpr double kStepSettle_s = 0.3;
 
@@ -127,12 +148,17 @@ struct Simulation::Impl {
   StrikeTracker strikes;
   std::optional<StartDraws> start_draws;  // with start_jitter only
   std::vector<StepRecord> steps;
+  std::vector<MoveRecord> moves;
   std::optional<referee::Referee> referee;  // with the scenario's referee: or fight: section
   std::optional<Boxer> boxers[2];           // fight mode's autonomous boxers
 
   void Dispatch(const Action& action);
   void LetBoxersDecide();
-  void StartStep(const Action& action);
+  // Plans and starts one step; false when it cannot be planned (recorded).
+  bool StartStep(int robot, double at_s, planner::StepDef def, int move);
+  void StartMove(const Action& action);
+  void AdvanceMoves();
+  void InterruptMoves(const Action& by);
   void MeasureSteps();
   std::deque<Action> commanded;  // actions given while running (Command)
 };
@@ -140,6 +166,7 @@ struct Simulation::Impl {
 void Simulation::Impl::Dispatch(const Action& action) {
   const int r = action.robot;
   const robots::RobotModel& model = *models[static_cast<size_t>(r)];
+  InterruptMoves(action);
   switch (action.kind) {
     case Action::Kind::kPose: {
       // A named pose sets every joint; joints_deg alone moves only those joints.
@@ -170,7 +197,10 @@ void Simulation::Impl::Dispatch(const Action& action) {
       strikes.Start(action, arena.get());
       break;
     case Action::Kind::kStep:
-      StartStep(action);
+      StartStep(r, action.at_s, action.step.step, -1);
+      break;
+    case Action::Kind::kMove:
+      StartMove(action);
       break;
     case Action::Kind::kPush: {
       // In the robot's start heading: x forward, y left, z up.
@@ -181,22 +211,23 @@ void Simulation::Impl::Dispatch(const Action& action) {
   }
 }
 
-void Simulation::Impl::StartStep(const Action& action) {
-  const int r = action.robot;
+bool Simulation::Impl::StartStep(int r, double at_s, planner::StepDef def, int move) {
   const robots::RobotModel& model = *models[static_cast<size_t>(r)];
   const arena::RobotState& me = arena->state(r);
-  planner::StepDef def = action.step.step;
   def.tick_s = arena->def().servo.tick_s;
   def.max_step_deg = arena->def().servo.max_step_deg;
   def.speed_limit_rad_s = arena->servo(r).limit_rad_s();
   const planner::StepPlan plan = planner::PlanStep(model, me.X_WB, me.q, def);
   StepRecord record;
-  record.action = &action;
+  record.robot = r;
+  record.at_s = at_s;
+  record.def = def;
+  record.move = move;
   record.plan_status = planner::StepStatusName(plan.status);
   if (plan.status != planner::StepStatus::kOk) {
     record.note = plan.message;
     steps.push_back(std::move(record));
-    return;
+    return false;
   }
   // The legs only: the arms keep what they were doing.
   std::vector<int> leg_dofs;
@@ -209,15 +240,104 @@ void Simulation::Impl::StartStep(const Action& action) {
   record.planned_W = plan.X_WStepped.translation();
   steps.push_back(std::move(record));
   arena->CommandTrajectory(r, std::move(legs));
+  return true;
+}
+
+namespace {
+Eigen::Vector3d SolePosition(const arena::Arena& arena, int r, planner::Side side) {
+  const int sole = arena.model(r).limb(planner::LegOf(side)).tip_link;
+  return arena.state(r).kin.X_WL[static_cast<size_t>(sole)].translation();
+}
+Eigen::Vector3d SoleMidpoint(const arena::Arena& arena, int r) {
+  return 0.5 * (SolePosition(arena, r, planner::Side::kLeft) + SolePosition(arena, r, planner::Side::kRight));
+}
+}  // namespace
+
+void Simulation::Impl::StartMove(const Action& action) {
+  const int r = action.robot;
+  MoveRecord move;
+  move.action = &action;
+  move.origin_W = SoleMidpoint(*arena, r);
+  // The torso's heading on the floor (upright or not: a fallen robot's first
+  // footstep fails to plan, and the move says so).
+  Eigen::Vector3d forward = arena->state(r).X_WB.linear().col(0);
+  forward.z() = 0.0;
+  if (forward.norm() > 1e-6) move.forward_W = forward.normalized();
+  const auto along = [&](planner::Side side) {
+    return move.forward_W.dot(SolePosition(*arena, r, side) - move.origin_W);
+  };
+  move.footsteps = planner::PlanFootsteps(along(planner::Side::kLeft), along(planner::Side::kRight),
+                                          action.move.forward_m, 0.5 * action.move.stride_m, action.move.lead);
+  move.next_at_s = arena->time_s();
+  moves.push_back(std::move(move));
+  AdvanceMoves();
+}
+
+// Each moving robot's next footstep once its last one has been taken; the
+// footstep's length is what is left to its place, measured, so that a foot
+// that slid or landed short is put right by its next step.
+void Simulation::Impl::AdvanceMoves() {
+  const double t = arena->time_s();
+  const double half_step = 0.5 * scenario.physics.step_s;
+  for (size_t i = 0; i < moves.size(); ++i) {
+    MoveRecord& move = moves[i];
+    if (move.status != "moving" || t + half_step < move.next_at_s) continue;
+    const int r = move.action->robot;
+    if (move.next == move.footsteps.size()) {
+      move.status = "ok";
+      move.end_s = move.next_at_s;
+      continue;
+    }
+    const planner::Footstep& footstep = move.footsteps[move.next++];
+    planner::StepDef def;
+    def.stepping = footstep.foot;
+    def.step_m = footstep.to_m - move.forward_W.dot(SolePosition(*arena, r, footstep.foot) - move.origin_W);
+    if (!StartStep(r, t, def, static_cast<int>(i))) {
+      move.status = "step_failed";
+      move.note = "footstep " + std::to_string(move.next) + " of " + std::to_string(move.footsteps.size()) + ": " +
+                  steps.back().note;
+      --move.next;  // not taken
+      move.end_s = t;
+      continue;
+    }
+    move.next_at_s = steps.back().t_end_s;
+  }
+}
+
+// An action that moves the robot's legs ends its move: the move stops
+// where it is (the footstep under way was replaced by the new motion).
+void Simulation::Impl::InterruptMoves(const Action& by) {
+  bool legs = by.kind == Action::Kind::kStep || by.kind == Action::Kind::kMove ||
+              by.kind == Action::Kind::kStepStrike || by.kind == Action::Kind::kKick;
+  if (by.kind == Action::Kind::kPose) {
+    const robots::RobotModel& model = *models[static_cast<size_t>(by.robot)];
+    legs = !by.pose.pose.empty();  // a named pose sets every joint
+    for (const auto& [joint, deg] : by.pose.joints_deg) {
+      const int d = model.FindDof(joint);
+      for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+        const std::vector<int>& dofs = model.limb(leg).dofs;
+        legs = legs || std::find(dofs.begin(), dofs.end(), d) != dofs.end();
+      }
+    }
+  }
+  if (!legs) return;
+  for (MoveRecord& move : moves) {
+    if (move.status != "moving" || move.action->robot != by.robot) continue;
+    move.status = "interrupted";
+    move.note = by.index >= 0 ? "by actions[" + std::to_string(by.index) + "]" : "by a later motion";
+    move.end_s = arena->time_s();
+  }
 }
 
 void Simulation::Impl::MeasureSteps() {
+  const double t = arena->time_s();
   for (StepRecord& step : steps) {
-    if (step.landed_W || step.plan_status != "ok" || arena->time_s() < step.t_end_s + kStepSettle_s) continue;
-    const int r = step.action->robot;
-    const robots::RobotModel& model = *models[static_cast<size_t>(r)];
-    const int sole = model.limb(planner::LegOf(step.action->step.step.stepping)).tip_link;
-    step.landed_W = arena->state(r).kin.X_WL[static_cast<size_t>(sole)].translation();
+    if (step.landed_W || step.plan_status != "ok" || t < step.t_end_s + kStepSettle_s) continue;
+    step.landed_W = SolePosition(*arena, step.robot, step.def.stepping);
+  }
+  for (MoveRecord& move : moves) {
+    if (move.reached_W || move.status != "ok" || t < move.end_s + kStepSettle_s) continue;
+    move.reached_W = SoleMidpoint(*arena, move.action->robot);
   }
 }
 
@@ -255,9 +375,12 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
     throw Locate(scenario, WithDraws(e, scenario, def.distance_m));
   }
   // A punch that cannot be planned even from the start (a target out of
-  // reach) is bad input, reported at the action before anything runs.
+  // reach) is bad input, reported at the action before anything runs;
+  // after a move (a walk in to punch) the start says nothing.
+  bool moved = false;
   for (const Action& action : scenario.actions) {
-    if (action.kind != Action::Kind::kPunch) continue;
+    moved = moved || action.kind == Action::Kind::kMove;
+    if (action.kind != Action::Kind::kPunch || moved) continue;
     if (const std::optional<planner::PunchPlan> refused = CheckPunchAction(action, *m.arena)) {
       throw Locate(scenario, WithDraws(input::InputError("actions[" + std::to_string(action.index) + "].punch",
                                                          refused->message +
@@ -312,6 +435,7 @@ struct SimulationState::Impl {
   size_t next_action = 0;
   StrikeTracker strikes;
   std::vector<StepRecord> steps;
+  std::vector<MoveRecord> moves;
   std::optional<referee::Referee> referee;
   std::optional<Boxer> boxers[2];
 };
@@ -336,7 +460,7 @@ SimulationState Simulation::Snapshot() {
   SimulationState state;
   state.arena_ = impl_->arena->Snapshot();
   state.impl_ = std::make_shared<const SimulationState::Impl>(
-      SimulationState::Impl{impl_.get(), impl_->next_action, impl_->strikes, impl_->steps, impl_->referee,
+      SimulationState::Impl{impl_.get(), impl_->next_action, impl_->strikes, impl_->steps, impl_->moves, impl_->referee,
                             {impl_->boxers[0], impl_->boxers[1]}});
   return state;
 }
@@ -349,6 +473,7 @@ void Simulation::Restore(const SimulationState& state) {
   impl_->next_action = state.impl_->next_action;
   impl_->strikes = state.impl_->strikes;
   impl_->steps = state.impl_->steps;
+  impl_->moves = state.impl_->moves;
   impl_->referee = state.impl_->referee;
   for (int r = 0; r < 2; ++r) impl_->boxers[r] = state.impl_->boxers[r];
 }
@@ -362,6 +487,7 @@ arena::StepStatus Simulation::Step() {
     m.Dispatch(m.scenario.actions[m.next_action]);
     ++m.next_action;
   }
+  m.AdvanceMoves();
   if (m.scenario.fight) m.LetBoxersDecide();
   const arena::StepStatus status = m.arena->Step();
   if (status.ok) {
@@ -543,16 +669,16 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
   }
   j["strikes"] = strikes;
 
-  // Only with step actions: a scenario without them reports as it always has.
+  // Only with step or move actions: a scenario without them reports as it always has.
   if (!m.steps.empty()) {
     Json steps = Json::array();
     for (const StepRecord& step : m.steps) {
-      const planner::StepDef& def = step.action->step.step;
       Json sj;
-      sj["robot"] = kRobotNames[step.action->robot];
-      sj["at_s"] = step.action->at_s;
-      sj["foot"] = def.stepping == planner::Side::kLeft ? "left" : "right";
-      sj["forward_m"] = def.step_m;
+      sj["robot"] = kRobotNames[step.robot];
+      sj["at_s"] = step.at_s;
+      if (step.move >= 0) sj["move"] = step.move;
+      sj["foot"] = step.def.stepping == planner::Side::kLeft ? "left" : "right";
+      sj["forward_m"] = step.def.step_m;
       sj["plan_status"] = step.plan_status;
       if (!step.note.empty()) sj["note"] = step.note;
       const bool planned = step.plan_status == "ok";
@@ -564,6 +690,26 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
       steps.push_back(sj);
     }
     j["steps"] = steps;
+  }
+  if (!m.moves.empty()) {
+    Json moves = Json::array();
+    for (const MoveRecord& move : m.moves) {
+      Json mj;
+      mj["robot"] = kRobotNames[move.action->robot];
+      mj["at_s"] = move.action->at_s;
+      mj["forward_m"] = move.action->move.forward_m;
+      mj["footsteps"] = move.footsteps.size();
+      mj["footsteps_taken"] = move.next;
+      mj["status"] = move.status;
+      if (!move.note.empty()) mj["note"] = move.note;
+      mj["end_s"] = move.status == "moving" ? Json(nullptr) : Json(move.end_s);
+      mj["planned_place_m"] = Vec(move.planned_W());
+      mj["reached_place_m"] = move.reached_W ? Vec(*move.reached_W) : Json(nullptr);
+      mj["place_error_m"] =
+          move.reached_W ? Json((*move.reached_W - move.planned_W()).head<2>().norm()) : Json(nullptr);
+      moves.push_back(mj);
+    }
+    j["moves"] = moves;
   }
 
   Json hits = Json::array();

@@ -277,6 +277,44 @@ TEST(PlanStep, RefusesAFallenRobot) {
   EXPECT_TRUE(plan.trajectory.samples.empty());
 }
 
+// A walk's footsteps: the feet pass, never split more than the limit, each
+// ends where it was sent, and the steps are even.
+TEST(PlanFootsteps, FeetPassWithinTheSplitAndEndWhereSent) {
+  struct Case {
+    double left_m, right_m, move_m;
+    Side lead;
+    size_t steps;
+  };
+  for (const Case& c : {Case{0.0, 0.0, 0.2, Side::kLeft, 5}, Case{0.0, 0.0, -0.2, Side::kRight, 5},
+                        Case{0.0, 0.0, 0.31, Side::kLeft, 8}, Case{0.0, 0.03, 0.1, Side::kRight, 3},
+                        Case{0.0, 0.03, -0.1, Side::kLeft, 3}, Case{0.0, 0.0, 0.01, Side::kLeft, 2}}) {
+    SCOPED_TRACE(::testing::Message() << c.left_m << " " << c.right_m << " move " << c.move_m);
+    const std::vector<Footstep> steps = PlanFootsteps(c.left_m, c.right_m, c.move_m, 0.05, c.lead);
+    ASSERT_EQ(steps.size(), c.steps);
+    double at[2] = {c.left_m, c.right_m};
+    for (size_t k = 0; k < steps.size(); ++k) {
+      const int i = steps[k].foot == Side::kLeft ? 0 : 1;
+      if (k > 0) {
+        EXPECT_NE(steps[k].foot, steps[k - 1].foot) << k;  // alternating
+      }
+      EXPECT_GT((steps[k].to_m - at[i]) * c.move_m, 0.0) << k;       // each the way it goes
+      at[i] = steps[k].to_m;
+      EXPECT_LE(std::abs(at[0] - at[1]), 0.05 + 1e-12) << k;
+    }
+    EXPECT_NEAR(at[0], c.left_m + c.move_m, 1e-12);
+    EXPECT_NEAR(at[1], c.right_m + c.move_m, 1e-12);
+  }
+  // From level feet the lead goes first; from a staggered stance the foot
+  // behind goes first forward (the right, 3 cm ahead, waits).
+  EXPECT_EQ(PlanFootsteps(0, 0, 0.2, 0.05, Side::kRight).front().foot, Side::kRight);
+  EXPECT_EQ(PlanFootsteps(0, 0.03, 0.1, 0.05, Side::kRight).front().foot, Side::kLeft);
+  EXPECT_EQ(PlanFootsteps(0, 0.03, -0.1, 0.05, Side::kLeft).front().foot, Side::kRight);
+  // 31 cm in 8 even steps: half strides of 31/7 cm.
+  EXPECT_NEAR(PlanFootsteps(0, 0, 0.31, 0.05, Side::kLeft).front().to_m, 0.31 / 7, 1e-12);
+  EXPECT_TRUE(PlanFootsteps(0, 0, 0.0, 0.05, Side::kLeft).empty());
+  EXPECT_THROW(PlanFootsteps(0, 0, 0.1, 0.0, Side::kLeft), std::invalid_argument);
+}
+
 TEST(PlanKick, ReachesPastTheFaceWithinTheLimitOnOneFoot) {
   const Eigen::VectorXd q = Pose("guard");
   const Eigen::Isometry3d X_WB = testing::RedPose();

@@ -137,6 +137,20 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
 
 std::string StepStatusName(StepStatus status);
 
+// A walk as single steps (PlanStep), each foot ending `move_m` further along
+// the floor's forward direction than it started (< 0: back). The feet never
+// split more than `max_split_m` along it, so the longest step, from one
+// staggered stance to the other, is twice that: a walk whose feet pass,
+// gaining max_split_m per step. From level feet `lead` steps first; from a
+// staggered stance the foot behind goes first forward, the one in front back.
+// Positions are along the forward direction, from any common origin.
+struct Footstep {
+  Side foot = Side::kLeft;
+  double to_m = 0.0;  // where the foot lands, along forward
+};
+std::vector<Footstep> PlanFootsteps(double left_m, double right_m, double move_m, double max_split_m,
+                                    Side lead);
+
 // The report's other attacking limb: weight on the stance leg, the other leg
 // (shin and foot) kicks the opponent's torso with the sole, then comes back.
 struct KickDef {

@@ -66,6 +66,20 @@ struct StepAction {
   static constexpr input::Range kForwardRange{-0.05, 0.1, false, "m"};
 };
 
+// A walk forward or back: single steps (StepAction's) one after the other,
+// each planned from the measured state when the last one ends, the feet
+// passing (planner::PlanFootsteps). Each foot ends forward_m from where it
+// started, along the robot's floor forward at the start.
+struct MoveAction {
+  double forward_m = 0.0;
+  // The longest step of one foot; the feet split at most half of it, which
+  // is what the body gains per step.
+  double stride_m = 0.1;
+  planner::Side lead = planner::Side::kLeft;  // the first foot from level feet
+  static constexpr input::Range kForwardRange{-1.0, 1.0, false, "m"};
+  static constexpr input::Range kStrideRange{0.0, 0.1, true, "m"};
+};
+
 struct KickAction {
   planner::KickDef kick;          // kicking side, timing (fast_end)
   planner::Target target = planner::Target::kTorso;
@@ -81,7 +95,7 @@ struct PushAction {
   static constexpr input::Range kImpulseRange{-20.0, 20.0, false, "N s"};
 };
 struct Action {
-  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep, kPush };
+  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep, kMove, kPush };
   double at_s = 0.0;
   int robot = 0;  // 0 red, 1 blue
   Kind kind = Kind::kPose;
@@ -90,6 +104,7 @@ struct Action {
   StepStrikeAction step_strike;
   KickAction kick;
   StepAction step;
+  MoveAction move;
   PushAction push;
   int index = 0;  // position in the actions list, for messages ("actions[3]"); -1 commanded (ParseCommand)
 };

@@ -1,0 +1,175 @@
+// The move action in physics: five steps forward and five back, each foot
+// landing where it was sent and the robot back where it started; a move cut
+// short by a later pose, and one a fallen robot cannot make; the bundled
+// footwork (walk in from 0.6 m, jab and cross, walk out); the action's bad
+// input.
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "naobox/scenarios/scenario.h"
+#include "naobox/scenarios/simulation.h"
+
+namespace naobox::scenarios {
+namespace {
+
+using Json = nlohmann::json;
+
+// As the step action's (tests/scenarios/step_action_test.cc). Measured: each
+// footstep within 1.3 mm, each move's end place within 1.1 mm.
+constexpr double kStepPlacement_m = 0.01;
+// Where a move ends against where it was sent (the footwork issue's bound).
+constexpr double kPlace_m = 0.03;
+// One binary gives the same bits; the tolerance covers another compiler or flags.
+constexpr double kRegressionTolerance = 0.15;
+
+Json RunYaml(const std::string& yaml) {
+  Simulation sim(ParseScenario(yaml, "move.yaml"));
+  EXPECT_TRUE(sim.RunToEnd().ok);
+  return Json::parse(sim.ReportJson());
+}
+
+void ExpectFootstepsLanded(const Json& report) {
+  for (const Json& step : report["steps"]) {
+    SCOPED_TRACE(step.dump());
+    EXPECT_EQ(step["plan_status"], "ok");
+    ASSERT_FALSE(step["landing_error_m"].is_null());
+    EXPECT_LT(step["landing_error_m"].get<double>(), kStepPlacement_m);
+  }
+}
+
+TEST(MoveAction, FiveStepsForwardAndFiveBackEndWhereSent) {
+  const Json report = RunYaml(R"(name: walk
+duration_s: 22.0
+robots: {distance_m: 0.8, red: {pose: guard}, blue: {pose: guard}}
+actions:
+  - {at_s: 0.2, robot: red, move: {forward_m: 0.2}}
+  - {at_s: 10.5, robot: red, move: {forward_m: -0.2}}
+output: {frames: false}
+)");
+  ASSERT_EQ(report["moves"].size(), 2u);
+  ASSERT_EQ(report["steps"].size(), 10u);
+  ExpectFootstepsLanded(report);
+  // The feet pass: half a stride first, then strides of 10 cm, then the
+  // other foot closes half a stride; the lead (left) first, then alternating.
+  const double expected_m[] = {0.05, 0.1, 0.1, 0.1, 0.05};
+  for (int i = 0; i < 10; ++i) {
+    const Json& step = report["steps"][static_cast<size_t>(i)];
+    EXPECT_EQ(step["move"], i / 5);
+    EXPECT_EQ(step["foot"], i % 5 % 2 == 0 ? "left" : "right") << i;  // each move from level feet
+    EXPECT_NEAR(step["forward_m"].get<double>(), (i < 5 ? 1 : -1) * expected_m[i % 5], 0.005) << i;
+  }
+  for (const Json& move : report["moves"]) {
+    SCOPED_TRACE(move.dump());
+    EXPECT_EQ(move["status"], "ok");
+    EXPECT_EQ(move["footsteps"], 5);
+    EXPECT_EQ(move["footsteps_taken"], 5);
+    ASSERT_FALSE(move["place_error_m"].is_null());
+    EXPECT_LT(move["place_error_m"].get<double>(), kPlace_m);
+  }
+  // Forward 20 cm, then back to the start.
+  const Json& out = report["moves"][0];
+  EXPECT_NEAR(out["reached_place_m"][0].get<double>() - out["planned_place_m"][0].get<double>() + 0.2,
+              0.2, kPlace_m);
+  const Json& back = report["moves"][1];
+  EXPECT_NEAR(back["reached_place_m"][0].get<double>() - out["reached_place_m"][0].get<double>(), -0.2, kPlace_m);
+  EXPECT_FALSE(report["robots"]["red"]["fell"].get<bool>());
+  EXPECT_LT(report["robots"]["red"]["max_tilt_deg"].get<double>(), 3.0);
+  EXPECT_TRUE(report["servo"]["within_limit"].get<bool>()) << report["servo"].dump();
+}
+
+TEST(MoveAction, ALaterLegMotionEndsIt) {
+  const Json report = RunYaml(R"(name: cut
+duration_s: 5.0
+robots: {distance_m: 0.8, red: {pose: guard}, blue: {pose: guard}}
+actions:
+  - {at_s: 0.2, robot: red, move: {forward_m: 0.2}}
+  - {at_s: 1.0, robot: red, joints_deg: {HeadYaw: 10}}
+  - {at_s: 3.0, robot: red, pose: guard}
+output: {frames: false}
+)");
+  const Json& move = report["moves"][0];
+  SCOPED_TRACE(move.dump());
+  // The head alone leaves the legs walking; the pose stops them in the
+  // second footstep.
+  EXPECT_EQ(move["status"], "interrupted");
+  EXPECT_EQ(move["note"], "by actions[2]");
+  EXPECT_EQ(move["footsteps_taken"], 2);
+  EXPECT_DOUBLE_EQ(move["end_s"].get<double>(), 3.0);
+  EXPECT_TRUE(move["reached_place_m"].is_null());
+  EXPECT_EQ(report["steps"].size(), 2u);
+}
+
+TEST(MoveAction, AFallenRobotCannotMove) {
+  const Json report = RunYaml(R"(name: fallen
+duration_s: 3.0
+robots: {distance_m: 0.8, red: {pose: guard}, blue: {pose: guard}}
+actions:
+  - {at_s: 0.2, robot: red, push: {impulse_n_s: [0, 4.0, 0]}}
+  - {at_s: 2.5, robot: red, move: {forward_m: 0.1}}
+output: {frames: false}
+)");
+  const Json& move = report["moves"][0];
+  SCOPED_TRACE(move.dump());
+  EXPECT_EQ(move["status"], "step_failed");
+  EXPECT_EQ(move["footsteps_taken"], 0);
+  // On its side: the first footstep is refused (its centre of mass far outside the soles).
+  EXPECT_EQ(move["note"].get<std::string>().rfind("footstep 1 of 3: ", 0), 0u);
+}
+
+// Red walks 31 cm in from 0.6 m, its jab meets blue's guard, its cross lands
+// on the head, and it walks back to where it started.
+TEST(MoveAction, BundledFootworkWalksInStrikesAndWalksOut) {
+  Scenario scenario = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/footwork.yaml");
+  scenario.output.frames = false;
+  Simulation sim(scenario);
+  ASSERT_TRUE(sim.RunToEnd().ok);
+  const Json report = Json::parse(sim.ReportJson());
+  ExpectFootstepsLanded(report);
+  ASSERT_EQ(report["moves"].size(), 2u);
+  for (const Json& move : report["moves"]) {
+    SCOPED_TRACE(move.dump());
+    EXPECT_EQ(move["status"], "ok");
+    EXPECT_EQ(move["footsteps_taken"], 8);
+    EXPECT_LT(move["place_error_m"].get<double>(), kPlace_m);
+  }
+  const Json& in = report["moves"][0];
+  const Json& out = report["moves"][1];
+  const double start_x = in["planned_place_m"][0].get<double>() - 0.31;
+  EXPECT_NEAR(out["reached_place_m"][0].get<double>(), start_x, kPlace_m);  // back where it started
+  ASSERT_EQ(report["strikes"].size(), 2u);
+  EXPECT_EQ(report["strikes"][0]["result"], "blocked");
+  const Json& cross = report["strikes"][1];
+  SCOPED_TRACE(cross.dump());
+  EXPECT_EQ(cross["result"], "hit");
+  EXPECT_EQ(cross["struck_link"], "head");
+  // Measured: 0.123 N s.
+  EXPECT_NEAR(cross["impact_impulse_kg_m_s"].get<double>(), 0.123, kRegressionTolerance * 0.123);
+  for (const char* robot : {"red", "blue"}) EXPECT_FALSE(report["robots"][robot]["fell"].get<bool>()) << robot;
+}
+
+TEST(MoveAction, BadFieldsAreLocated) {
+  struct Case {
+    const char* move;
+    const char* message;
+  };
+  for (const Case& c : {Case{"{}", "forward_m: required"}, Case{"{forward_m: 0}", "less than 1 mm"},
+                        Case{"{forward_m: 2}", "forward_m"}, Case{"{forward_m: .nan}", "forward_m"},
+                        Case{"{forward_m: 0.1, stride_m: 0}", "stride_m"},
+                        Case{"{forward_m: 0.1, stride_m: 0.2}", "stride_m"},
+                        Case{"{forward_m: 0.1, lead: middle}", "lead"}, Case{"{forward_m: 0.1, left_m: 0.1}", "left_m"}}) {
+    const std::string yaml = std::string("name: bad\nrobots: {red: {pose: guard}, blue: {pose: guard}}\nactions:\n") +
+                             "  - {at_s: 0.1, robot: red, move: " + c.move + "}\n";
+    try {
+      ParseScenario(yaml, "move.yaml");
+      ADD_FAILURE() << c.move << " was accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("actions[0].move"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace naobox::scenarios
