@@ -445,12 +445,21 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   const Eigen::Isometry3d& X_WStance = start.X_WStance;
   const Eigen::Isometry3d& X_WSwing0 = start.X_WSwing0;
   const Eigen::Vector3d& forward = start.forward;
-  Eigen::Isometry3d X_WLanded = X_WSwing0;
-  X_WLanded.translation() += def.step_m * forward;
+  const Eigen::Vector3d lateral(-forward.y(), forward.x(), 0.0);
+  // The swing sole at fraction s of its way: moved, and turned about the vertical.
+  const auto swung = [&](double s) {
+    Eigen::Isometry3d X = X_WSwing0;
+    X.translation() += (s * def.step_m) * forward + (s * def.left_m) * lateral;
+    X.linear() = Eigen::AngleAxisd(s * def.turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X_WSwing0.linear();
+    return X;
+  };
+  const Eigen::Isometry3d X_WLanded = swung(1.0);
   plan.X_WStepped = X_WLanded;
 
   const Eigen::Vector2d com0 = start.com0;
-  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance);
+  // Towards the other foot, on the floor: the stance sole's -y for the left.
+  const Eigen::Vector2d inward = (X_WStance.linear().col(1) * (stance == Side::kLeft ? -1.0 : 1.0)).head<2>();
+  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance) + def.com_inward_m * inward;
   const Eigen::Vector2d over_landed = OverFoot(model, def.stepping, X_WLanded);
   const Eigen::Vector2d com_end = over_stance + def.transfer_fraction * (over_landed - over_stance);
   const Eigen::Matrix3d R_torso = X_WB.linear();
@@ -463,8 +472,7 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
         g->R_WTorso = R_torso;
       }, false) &&
       b.Phase(def.swing_s, [&](double s, WholeBodyGoal* g) {
-        g->X_WSwing = X_WSwing0;
-        g->X_WSwing.translation() += Smooth(s) * def.step_m * forward;
+        g->X_WSwing = swung(Smooth(s));
         g->X_WSwing.translation().z() += def.lift_m * std::sin(std::numbers::pi * s);
         g->com_xy_W = over_stance;
         g->R_WTorso = R_torso;
@@ -530,6 +538,83 @@ std::vector<Footstep> PlanFootsteps(double left_m, double right_m, double move_m
     foot = Other(foot);
   }
   return steps;
+}
+
+namespace {
+
+// The angle about the vertical from a's heading to b's (rad, in (-pi, pi]).
+double YawBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const Eigen::Matrix3d r = b * a.transpose();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+Eigen::Matrix3d Yaw(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+// Measured (tests/scenarios/move_action_test.cc): 2 cm lets a foot step 3 cm out.
+constexpr double kSidewaysComInward_m = 0.02;
+
+}  // namespace
+
+std::vector<WalkStep> PlanWalk(const Eigen::Isometry3d& X_WLeftSole, const Eigen::Isometry3d& X_WRightSole,
+                               const Eigen::Vector3d& heading_W, const WalkDef& def) {
+  const Eigen::Isometry3d* start[2] = {&X_WLeftSole, &X_WRightSole};
+  const Eigen::Vector3d place0 = 0.5 * (X_WLeftSole.translation() + X_WRightSole.translation());
+  std::vector<WalkStep> steps;
+  if (def.left_m == 0.0 && def.turn_rad == 0.0) {
+    const auto along = [&](int i) { return heading_W.dot(start[i]->translation() - place0); };
+    for (const Footstep& f : PlanFootsteps(along(0), along(1), def.forward_m, 0.5 * def.stride_m, def.lead)) {
+      const int i = f.foot == Side::kLeft ? 0 : 1;
+      WalkStep step{f.foot, *start[i], 0.0};
+      step.X_WSole.translation() += (f.to_m - along(i)) * heading_W;
+      steps.push_back(step);
+    }
+    return steps;
+  }
+  if (!(def.stride_m > 0.0 && def.side_step_m > 0.0 && def.turn_step_rad > 0.0)) {
+    throw std::invalid_argument("PlanWalk: the per-step limits must be > 0");
+  }
+  // In pairs: the place moves by an equal share each pair, and each foot
+  // goes to its start pose relative to the place.
+  const double pairs = std::max({std::ceil(std::abs(def.forward_m) / (0.5 * def.stride_m) - 1e-9),
+                                 std::ceil(std::abs(def.left_m) / def.side_step_m - 1e-9),
+                                 std::ceil(std::abs(def.turn_rad) / def.turn_step_rad - 1e-9), 1.0});
+  const Eigen::Vector3d lateral(-heading_W.y(), heading_W.x(), 0.0);
+  const Eigen::Vector3d move_W = def.forward_m * heading_W + def.left_m * lateral;
+  // Parting first: the foot on the side of the turn, or of the sidestep.
+  Side first = def.lead;
+  if (def.turn_rad != 0.0) {
+    first = def.turn_rad > 0.0 ? Side::kLeft : Side::kRight;
+  } else if (def.left_m != 0.0) {
+    first = def.left_m > 0.0 ? Side::kLeft : Side::kRight;
+  }
+  for (int k = 1; k <= static_cast<int>(pairs); ++k) {
+    const double u = k / pairs;
+    const Eigen::Matrix3d turn = Yaw(u * def.turn_rad);
+    const Eigen::Vector3d place = place0 + u * move_W;
+    for (Side foot : {first, Other(first)}) {
+      const Eigen::Isometry3d& X0 = *start[foot == Side::kLeft ? 0 : 1];
+      WalkStep step{foot, X0, kSidewaysComInward_m};
+      step.X_WSole.linear() = turn * X0.linear();
+      step.X_WSole.translation() = place + turn * (X0.translation() - place0);
+      steps.push_back(step);
+    }
+  }
+  return steps;
+}
+
+void AimStep(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WSole, const WalkStep& goal, StepDef* def) {
+  Eigen::Vector3d forward = X_WB.linear().col(0);
+  forward.z() = 0.0;
+  // Upright or not: a fallen robot's step is refused by PlanStep, but its
+  // numbers stay finite.
+  forward = forward.norm() > 1e-6 ? Eigen::Vector3d(forward.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d lateral(-forward.y(), forward.x(), 0.0);
+  const Eigen::Vector3d offset = goal.X_WSole.translation() - X_WSole.translation();
+  def->stepping = goal.foot;
+  def->step_m = forward.dot(offset);
+  def->left_m = lateral.dot(offset);
+  def->turn_rad = YawBetween(X_WSole.linear(), goal.X_WSole.linear());
+  def->com_inward_m = goal.com_inward_m;
 }
 
 // A kicking foot in the air only leans towards flat: the Nao's ankle roll

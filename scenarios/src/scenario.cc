@@ -395,16 +395,19 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
   } else if (const YAML::Node move_node = an["move"]) {
     a->kind = Action::Kind::kMove;
     const std::string pf = field + ".move";
-    r.RequireMap(move_node, pf, {"forward_m", "stride_m", "lead"});
-    MoveAction& move = a->move;
-    if (!move_node["forward_m"]) r.Fail(move_node, pf + ".forward_m", "required: how far to walk, in m (< 0: back)");
-    move.forward_m = r.Number(move_node["forward_m"], pf + ".forward_m", MoveAction::kForwardRange);
-    if (std::abs(move.forward_m) < 0.001) {
-      r.Fail(move_node["forward_m"], pf + ".forward_m", "moves less than 1 mm: leave the action out");
+    r.RequireMap(move_node, pf, {"forward_m", "left_m", "turn_deg", "stride_m", "lead"});
+    planner::WalkDef& walk = a->move.walk;
+    if (move_node["forward_m"]) walk.forward_m = r.Number(move_node["forward_m"], pf + ".forward_m", MoveAction::kForwardRange);
+    if (move_node["left_m"]) walk.left_m = r.Number(move_node["left_m"], pf + ".left_m", MoveAction::kLeftRange);
+    if (move_node["turn_deg"]) {
+      walk.turn_rad = r.Number(move_node["turn_deg"], pf + ".turn_deg", MoveAction::kTurnRange) * std::numbers::pi / 180.0;
     }
-    if (move_node["stride_m"]) move.stride_m = r.Number(move_node["stride_m"], pf + ".stride_m", MoveAction::kStrideRange);
+    if (std::abs(walk.forward_m) < 0.001 && std::abs(walk.left_m) < 0.001 && std::abs(walk.turn_rad) < 0.001) {
+      r.Fail(move_node, pf, "moves less than 1 mm and turns less than 0.06 deg: give forward_m, left_m or turn_deg");
+    }
+    if (move_node["stride_m"]) walk.stride_m = r.Number(move_node["stride_m"], pf + ".stride_m", MoveAction::kStrideRange);
     if (move_node["lead"]) {
-      move.lead = r.Choice(move_node["lead"], pf + ".lead", "lead", {"left", "right"}) == "left" ? planner::Side::kLeft
+      walk.lead = r.Choice(move_node["lead"], pf + ".lead", "lead", {"left", "right"}) == "left" ? planner::Side::kLeft
                                                                                               : planner::Side::kRight;
     }
   } else if (const YAML::Node push_node = an["push"]) {

@@ -126,14 +126,19 @@ struct MoveRecord {
   const Action* action = nullptr;
   Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();   // the place at the start
   Eigen::Vector3d forward_W = Eigen::Vector3d::UnitX();  // the floor forward at the start
-  std::vector<planner::Footstep> footsteps;  // along forward_W from origin_W
+  double heading0_rad = 0.0;                   // the torso's heading at the start
+  std::vector<planner::WalkStep> footsteps;
   size_t next = 0;                            // the next footstep to take
   double next_at_s = 0.0;                     // when: the last one's plan end
   std::string status = "moving";              // then ok, step_failed, interrupted
   std::string note;
   double end_s = 0.0;
   std::optional<Eigen::Vector3d> reached_W;
-  Eigen::Vector3d planned_W() const { return origin_W + action->move.forward_m * forward_W; }
+  std::optional<double> turned_rad;  // the torso's heading change, measured with reached_W
+  Eigen::Vector3d planned_W() const {
+    const Eigen::Vector3d lateral(-forward_W.y(), forward_W.x(), 0.0);
+    return origin_W + action->move.walk.forward_m * forward_W + action->move.walk.left_m * lateral;
+  }
 };
 constexpr double kStepSettle_s = 0.3;
 
@@ -244,13 +249,16 @@ bool Simulation::Impl::StartStep(int r, double at_s, planner::StepDef def, int m
 }
 
 namespace {
-Eigen::Vector3d SolePosition(const arena::Arena& arena, int r, planner::Side side) {
+const Eigen::Isometry3d& SolePose(const arena::Arena& arena, int r, planner::Side side) {
   const int sole = arena.model(r).limb(planner::LegOf(side)).tip_link;
-  return arena.state(r).kin.X_WL[static_cast<size_t>(sole)].translation();
+  return arena.state(r).kin.X_WL[static_cast<size_t>(sole)];
 }
 Eigen::Vector3d SoleMidpoint(const arena::Arena& arena, int r) {
-  return 0.5 * (SolePosition(arena, r, planner::Side::kLeft) + SolePosition(arena, r, planner::Side::kRight));
+  return 0.5 * (SolePose(arena, r, planner::Side::kLeft).translation() +
+                SolePose(arena, r, planner::Side::kRight).translation());
 }
+// The torso's heading about the vertical (rad): its x axis on the floor.
+double Heading(const Eigen::Isometry3d& X_WB) { return std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0)); }
 }  // namespace
 
 void Simulation::Impl::StartMove(const Action& action) {
@@ -263,19 +271,17 @@ void Simulation::Impl::StartMove(const Action& action) {
   Eigen::Vector3d forward = arena->state(r).X_WB.linear().col(0);
   forward.z() = 0.0;
   if (forward.norm() > 1e-6) move.forward_W = forward.normalized();
-  const auto along = [&](planner::Side side) {
-    return move.forward_W.dot(SolePosition(*arena, r, side) - move.origin_W);
-  };
-  move.footsteps = planner::PlanFootsteps(along(planner::Side::kLeft), along(planner::Side::kRight),
-                                          action.move.forward_m, 0.5 * action.move.stride_m, action.move.lead);
+  move.heading0_rad = Heading(arena->state(r).X_WB);
+  move.footsteps = planner::PlanWalk(SolePose(*arena, r, planner::Side::kLeft), SolePose(*arena, r, planner::Side::kRight),
+                                     move.forward_W, action.move.walk);
   move.next_at_s = arena->time_s();
   moves.push_back(std::move(move));
   AdvanceMoves();
 }
 
 // Each moving robot's next footstep once its last one has been taken; the
-// footstep's length is what is left to its place, measured, so that a foot
-// that slid or landed short is put right by its next step.
+// footstep goes from where the foot is, measured, to its place, so that a
+// foot that slid or landed short is put right by its next step.
 void Simulation::Impl::AdvanceMoves() {
   const double t = arena->time_s();
   const double half_step = 0.5 * scenario.physics.step_s;
@@ -288,10 +294,9 @@ void Simulation::Impl::AdvanceMoves() {
       move.end_s = move.next_at_s;
       continue;
     }
-    const planner::Footstep& footstep = move.footsteps[move.next++];
+    const planner::WalkStep& footstep = move.footsteps[move.next++];
     planner::StepDef def;
-    def.stepping = footstep.foot;
-    def.step_m = footstep.to_m - move.forward_W.dot(SolePosition(*arena, r, footstep.foot) - move.origin_W);
+    planner::AimStep(arena->state(r).X_WB, SolePose(*arena, r, footstep.foot), footstep, &def);
     if (!StartStep(r, t, def, static_cast<int>(i))) {
       move.status = "step_failed";
       move.note = "footstep " + std::to_string(move.next) + " of " + std::to_string(move.footsteps.size()) + ": " +
@@ -333,11 +338,14 @@ void Simulation::Impl::MeasureSteps() {
   const double t = arena->time_s();
   for (StepRecord& step : steps) {
     if (step.landed_W || step.plan_status != "ok" || t < step.t_end_s + kStepSettle_s) continue;
-    step.landed_W = SolePosition(*arena, step.robot, step.def.stepping);
+    step.landed_W = SolePose(*arena, step.robot, step.def.stepping).translation();
   }
   for (MoveRecord& move : moves) {
     if (move.reached_W || move.status != "ok" || t < move.end_s + kStepSettle_s) continue;
-    move.reached_W = SoleMidpoint(*arena, move.action->robot);
+    const int r = move.action->robot;
+    move.reached_W = SoleMidpoint(*arena, r);
+    const double turned = Heading(arena->state(r).X_WB) - move.heading0_rad;
+    move.turned_rad = std::atan2(std::sin(turned), std::cos(turned));
   }
 }
 
@@ -679,6 +687,8 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
       if (step.move >= 0) sj["move"] = step.move;
       sj["foot"] = step.def.stepping == planner::Side::kLeft ? "left" : "right";
       sj["forward_m"] = step.def.step_m;
+      if (step.def.left_m != 0.0) sj["left_m"] = step.def.left_m;
+      if (step.def.turn_rad != 0.0) sj["turn_deg"] = step.def.turn_rad / kDegToRad;
       sj["plan_status"] = step.plan_status;
       if (!step.note.empty()) sj["note"] = step.note;
       const bool planned = step.plan_status == "ok";
@@ -697,7 +707,10 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
       Json mj;
       mj["robot"] = kRobotNames[move.action->robot];
       mj["at_s"] = move.action->at_s;
-      mj["forward_m"] = move.action->move.forward_m;
+      const planner::WalkDef& walk = move.action->move.walk;
+      mj["forward_m"] = walk.forward_m;
+      mj["left_m"] = walk.left_m;
+      mj["turn_deg"] = walk.turn_rad / kDegToRad;
       mj["footsteps"] = move.footsteps.size();
       mj["footsteps_taken"] = move.next;
       mj["status"] = move.status;
@@ -707,6 +720,7 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
       mj["reached_place_m"] = move.reached_W ? Vec(*move.reached_W) : Json(nullptr);
       mj["place_error_m"] =
           move.reached_W ? Json((*move.reached_W - move.planned_W()).head<2>().norm()) : Json(nullptr);
+      mj["turned_deg"] = move.turned_rad ? Json(*move.turned_rad / kDegToRad) : Json(nullptr);
       moves.push_back(mj);
     }
     j["moves"] = moves;

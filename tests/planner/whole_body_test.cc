@@ -269,6 +269,35 @@ TEST(PlanStep, StepsBack) {
   }
 }
 
+// A turned step lands turned; a sideways one needs the CoM off the stance
+// sole's line: right over it, the swing ankle's roll runs out 1 cm out.
+TEST(PlanStep, TurnsAndStepsSideways) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = testing::RedPose();
+  StepDef turn;
+  turn.stepping = Side::kLeft;
+  turn.step_m = 0.0;
+  turn.turn_rad = 0.35;
+  const StepPlan turned = PlanStep(Nao(), X_WB, q, turn);
+  ASSERT_EQ(turned.status, StepStatus::kOk) << turned.message;
+  const Eigen::Isometry3d left0 = SolePose(X_WB, q, "l_sole");
+  const Eigen::Isometry3d end = SolePose(turned.X_WB.back(), turned.trajectory.samples.back(), "l_sole");
+  EXPECT_NEAR(AngleBetween(end.linear(), left0.linear()), 0.35, 1e-4);
+  EXPECT_LT((end.translation() - left0.translation()).norm(), 1e-4);
+  StepDef side;
+  side.stepping = Side::kLeft;
+  side.step_m = 0.0;
+  side.left_m = 0.01;
+  EXPECT_EQ(PlanStep(Nao(), X_WB, q, side).status, StepStatus::kIkFailed);
+  side.left_m = 0.03;
+  side.com_inward_m = 0.02;
+  const StepPlan sidestep = PlanStep(Nao(), X_WB, q, side);
+  ASSERT_EQ(sidestep.status, StepStatus::kOk) << sidestep.message;
+  EXPECT_GE(sidestep.min_support_margin_m, side.com_margin_m);
+  const Eigen::Isometry3d out = SolePose(sidestep.X_WB.back(), sidestep.trajectory.samples.back(), "l_sole");
+  EXPECT_NEAR(out.translation().y() - left0.translation().y(), 0.03, 1e-4);  // RedPose faces +x
+}
+
 TEST(PlanStep, RefusesAFallenRobot) {
   Eigen::Isometry3d lying = testing::RedPose();
   lying.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -313,6 +342,71 @@ TEST(PlanFootsteps, FeetPassWithinTheSplitAndEndWhereSent) {
   EXPECT_NEAR(PlanFootsteps(0, 0, 0.31, 0.05, Side::kLeft).front().to_m, 0.31 / 7, 1e-12);
   EXPECT_TRUE(PlanFootsteps(0, 0, 0.0, 0.05, Side::kLeft).empty());
   EXPECT_THROW(PlanFootsteps(0, 0, 0.1, 0.0, Side::kLeft), std::invalid_argument);
+}
+
+// Sideways and turning, the feet part and close in equal pairs, the foot on
+// the side of the move first; each ends at its start pose relative to the
+// moved and turned place. Straight, the footsteps are PlanFootsteps'.
+TEST(PlanWalk, PartsAndClosesSidewaysAndTurningAndEndsAtThePlace) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = testing::RedPose();
+  const Eigen::Isometry3d left0 = SolePose(X_WB, q, "l_sole"), right0 = SolePose(X_WB, q, "r_sole");
+  const Eigen::Vector3d place0 = 0.5 * (left0.translation() + right0.translation());
+  struct Case {
+    double forward_m, left_m, turn_deg;
+    size_t steps;
+    Side first;
+  };
+  for (const Case& c : {Case{0.0, 0.06, 0.0, 4, Side::kLeft}, Case{0.0, -0.07, 0.0, 6, Side::kRight},
+                        Case{0.0, 0.0, 90.0, 10, Side::kLeft}, Case{0.0, 0.0, -45.0, 6, Side::kRight},
+                        Case{0.1, 0.03, 30.0, 4, Side::kLeft}}) {
+    SCOPED_TRACE(::testing::Message() << c.forward_m << " " << c.left_m << " " << c.turn_deg);
+    WalkDef def;
+    def.forward_m = c.forward_m;
+    def.left_m = c.left_m;
+    def.turn_rad = c.turn_deg * M_PI / 180;
+    const std::vector<WalkStep> steps = PlanWalk(left0, right0, Eigen::Vector3d::UnitX(), def);  // RedPose faces +x
+    ASSERT_EQ(steps.size(), c.steps);
+    EXPECT_EQ(steps.front().foot, c.first);
+    for (size_t k = 1; k < steps.size(); ++k) EXPECT_NE(steps[k].foot, steps[k - 1].foot) << k;
+    // Each pair turns a foot by at most 20 degrees and parts the feet by at most 3 cm sideways.
+    for (size_t k = 2; k < steps.size(); ++k) {
+      EXPECT_LE(AngleBetween(steps[k].X_WSole.linear(), steps[k - 2].X_WSole.linear()), 20 * M_PI / 180 + 1e-9) << k;
+      EXPECT_LE(std::abs(steps[k].X_WSole.translation().y() - steps[k - 2].X_WSole.translation().y()), 0.03 + 1e-9);
+    }
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(def.turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d place = place0 + Eigen::Vector3d(c.forward_m, c.left_m, 0.0);
+    for (const auto& [side, X0] : {std::pair{Side::kLeft, left0}, std::pair{Side::kRight, right0}}) {
+      const WalkStep& last = steps[steps.size() - (steps.back().foot == side ? 1 : 2)];
+      ASSERT_EQ(last.foot, side);
+      EXPECT_LT((last.X_WSole.translation() - (place + turn * (X0.translation() - place0))).norm(), 1e-12);
+      EXPECT_LT(AngleBetween(last.X_WSole.linear(), turn * X0.linear()), 1e-12);
+      EXPECT_GT(last.com_inward_m, 0.0);
+    }
+  }
+  WalkDef straight;
+  straight.forward_m = 0.2;
+  const std::vector<WalkStep> steps = PlanWalk(left0, right0, Eigen::Vector3d::UnitX(), straight);
+  ASSERT_EQ(steps.size(), 5u);
+  EXPECT_NEAR(steps[0].X_WSole.translation().x() - left0.translation().x(), 0.05, 1e-12);
+  EXPECT_EQ(steps[0].com_inward_m, 0.0);
+}
+
+// AimStep: the step that takes a sole to its goal, in the torso's frame.
+TEST(AimStep, GivesTheOffsetAndTurnInTheTorsoFrame) {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // facing +y
+  Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+  WalkStep goal{Side::kRight, sole, 0.02};
+  goal.X_WSole.translation() = Eigen::Vector3d(0.01, 0.03, 0.0);
+  goal.X_WSole.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  StepDef def;
+  AimStep(X_WB, sole, goal, &def);
+  EXPECT_EQ(def.stepping, Side::kRight);
+  EXPECT_NEAR(def.step_m, 0.03, 1e-12);   // world +y is the torso's forward
+  EXPECT_NEAR(def.left_m, -0.01, 1e-12);  // world +x is its right
+  EXPECT_NEAR(def.turn_rad, 0.2, 1e-12);
+  EXPECT_EQ(def.com_inward_m, 0.02);
 }
 
 TEST(PlanKick, ReachesPastTheFaceWithinTheLimitOnOneFoot) {

@@ -79,6 +79,37 @@ output: {frames: false}
   EXPECT_TRUE(report["servo"]["within_limit"].get<bool>()) << report["servo"].dump();
 }
 
+// A quarter turn on the spot (5 pairs of 18-degree footsteps), then 6 cm to
+// the new left (2 pairs of 3 cm), each ending where it was sent.
+TEST(MoveAction, TurnsOnTheSpotAndSidesteps) {
+  const Json report = RunYaml(R"(name: turn
+duration_s: 29.0
+robots: {distance_m: 0.8, red: {pose: guard}, blue: {pose: guard}}
+actions:
+  - {at_s: 0.2, robot: red, move: {turn_deg: 90}}
+  - {at_s: 20.5, robot: red, move: {left_m: 0.06}}
+output: {frames: false}
+)");
+  ExpectFootstepsLanded(report);
+  ASSERT_EQ(report["moves"].size(), 2u);
+  const Json& turn = report["moves"][0];
+  const Json& side = report["moves"][1];
+  for (const Json& move : report["moves"]) {
+    SCOPED_TRACE(move.dump());
+    EXPECT_EQ(move["status"], "ok");
+    EXPECT_LT(move["place_error_m"].get<double>(), kPlace_m);
+  }
+  EXPECT_EQ(turn["footsteps_taken"], 10);
+  // Measured: 89.95 degrees, the place within 0.3 mm.
+  EXPECT_NEAR(turn["turned_deg"].get<double>(), 90.0, 2.0);
+  EXPECT_EQ(side["footsteps_taken"], 4);
+  EXPECT_NEAR(side["turned_deg"].get<double>(), 0.0, 2.0);
+  // Red faced +x; turned a quarter to +y, its left is -x.
+  EXPECT_NEAR(side["reached_place_m"][0].get<double>() - turn["reached_place_m"][0].get<double>(), -0.06, kPlace_m / 3);
+  EXPECT_FALSE(report["robots"]["red"]["fell"].get<bool>());
+  EXPECT_TRUE(report["servo"]["within_limit"].get<bool>()) << report["servo"].dump();
+}
+
 TEST(MoveAction, ALaterLegMotionEndsIt) {
   const Json report = RunYaml(R"(name: cut
 duration_s: 5.0
@@ -154,11 +185,12 @@ TEST(MoveAction, BadFieldsAreLocated) {
     const char* move;
     const char* message;
   };
-  for (const Case& c : {Case{"{}", "forward_m: required"}, Case{"{forward_m: 0}", "less than 1 mm"},
+  for (const Case& c : {Case{"{}", "give forward_m, left_m or turn_deg"}, Case{"{forward_m: 0}", "less than 1 mm"},
                         Case{"{forward_m: 2}", "forward_m"}, Case{"{forward_m: .nan}", "forward_m"},
+                        Case{"{left_m: 0.5}", "left_m"}, Case{"{turn_deg: 200}", "turn_deg"},
                         Case{"{forward_m: 0.1, stride_m: 0}", "stride_m"},
                         Case{"{forward_m: 0.1, stride_m: 0.2}", "stride_m"},
-                        Case{"{forward_m: 0.1, lead: middle}", "lead"}, Case{"{forward_m: 0.1, left_m: 0.1}", "left_m"}}) {
+                        Case{"{forward_m: 0.1, lead: middle}", "lead"}, Case{"{forward_m: 0.1, right_m: 0.1}", "right_m"}}) {
     const std::string yaml = std::string("name: bad\nrobots: {red: {pose: guard}, blue: {pose: guard}}\nactions:\n") +
                              "  - {at_s: 0.1, robot: red, move: " + c.move + "}\n";
     try {

@@ -98,8 +98,18 @@ WholeBodyIkResult SolveWholeBody(const robots::RobotModel& model, const WholeBod
 struct StepDef {
   Side stepping = Side::kLeft;  // the foot that steps
   double step_m = 0.04;         // how far it moves forward (x of the torso frame); < 0: back
+  double left_m = 0.0;          // and to the left (y of the torso frame, on the floor); < 0: right
+  double turn_rad = 0.0;        // the foot's turn about the vertical, counter-clockwise from above
+  // The leg IK's largest residual accepted with the foot in the air (m, rad):
+  // on the floor it is 0.1 mm, far below what the servos track.
+  double airborne_ik_acceptance_m = 1e-4;
   double lift_m = 0.012;        // sole clearance during the swing
   double shift_s = 0.6;         // CoM from between the feet to over the stance foot
+  // Over the stance foot, the CoM sits this far inside the sole's line
+  // (towards the other foot): less hip shift, so the swing leg's ankle roll
+  // reaches further out. 2 cm lets a foot step 3 cm out sideways (0 cm: 1 cm
+  // fails, the ankle roll at its limit), with 1.8 cm of support margin.
+  double com_inward_m = 0.0;
   double swing_s = 0.5;         // the stepping foot in the air
   // CoM from the stance foot onto the stepped foot. Measured in physics:
   // 0.35 s throws the robot over (the CoM accelerates at ~2 m/s^2, moving the
@@ -150,6 +160,37 @@ struct Footstep {
 };
 std::vector<Footstep> PlanFootsteps(double left_m, double right_m, double move_m, double max_split_m,
                                     Side lead);
+
+// A walk of the robot's place (the midpoint of its soles) and heading: the
+// place moves forward_m and left_m in its start heading and turns turn_rad
+// (counter-clockwise from above). Straight forward or back the feet pass
+// (PlanFootsteps); sideways or turning they part and close in pairs, the foot
+// on the side of the move or turn first, each pair an equal share within
+// the per-step limits. Each foot keeps its start pose relative to the place
+// (stance width, stagger, toe-out).
+struct WalkDef {
+  double forward_m = 0.0;
+  double left_m = 0.0;
+  double turn_rad = 0.0;
+  double stride_m = 0.1;        // forward: a foot's longest step (the feet split half of it)
+  double side_step_m = 0.03;    // sideways: the most the feet part
+  double turn_step_rad = 20.0 * 3.14159265358979323846 / 180.0;  // turning: the most a foot turns in one step
+  Side lead = Side::kLeft;      // the first foot, straight from level feet
+};
+struct WalkStep {
+  Side foot = Side::kLeft;
+  Eigen::Isometry3d X_WSole = Eigen::Isometry3d::Identity();  // where the sole lands
+  // The step's StepDef::com_inward_m: sideways and turning steps need the
+  // swing leg's ankle roll that a CoM right over the stance foot uses up.
+  double com_inward_m = 0.0;
+};
+// `heading_W` is the robot's floor forward at the start (unit, z = 0).
+std::vector<WalkStep> PlanWalk(const Eigen::Isometry3d& X_WLeftSole, const Eigen::Isometry3d& X_WRightSole,
+                               const Eigen::Vector3d& heading_W, const WalkDef& def);
+
+// The step (foot, step_m, left_m, turn_rad in `def`; the rest kept) that
+// takes the sole now at X_WSole to `goal`, for a robot whose torso is at X_WB.
+void AimStep(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WSole, const WalkStep& goal, StepDef* def);
 
 // The report's other attacking limb: weight on the stance leg, the other leg
 // (shin and foot) kicks the opponent's torso with the sole, then comes back.

@@ -66,17 +66,16 @@ struct StepAction {
   static constexpr input::Range kForwardRange{-0.05, 0.1, false, "m"};
 };
 
-// A walk forward or back: single steps (StepAction's) one after the other,
-// each planned from the measured state when the last one ends, the feet
-// passing (planner::PlanFootsteps). Each foot ends forward_m from where it
-// started, along the robot's floor forward at the start.
+// A walk: single steps (StepAction's) one after the other, each planned
+// from the measured state when the last one ends (planner::PlanWalk: the
+// feet pass walking straight, part and close sideways or turning). The
+// robot's place ends forward_m and left_m from where it started, in its
+// start heading, turned turn_rad.
 struct MoveAction {
-  double forward_m = 0.0;
-  // The longest step of one foot; the feet split at most half of it, which
-  // is what the body gains per step.
-  double stride_m = 0.1;
-  planner::Side lead = planner::Side::kLeft;  // the first foot from level feet
+  planner::WalkDef walk;  // forward_m, left_m, turn_rad, stride_m, lead
   static constexpr input::Range kForwardRange{-1.0, 1.0, false, "m"};
+  static constexpr input::Range kLeftRange{-0.3, 0.3, false, "m"};
+  static constexpr input::Range kTurnRange{-180.0, 180.0, false, "deg"};
   static constexpr input::Range kStrideRange{0.0, 0.1, true, "m"};
 };
 
