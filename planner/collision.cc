@@ -50,8 +50,17 @@ struct PlacedLink {
   double radius_m = 0.0;
 
   void Place(const Eigen::Isometry3d& X_WL) {
-    placed.resize(shapes.size());
-    for (size_t k = 0; k < shapes.size(); ++k) placed[k] = WorldPrimitive::Place(shapes[k], X_WL * shapes[k].X_LS);
+    if (placed.size() != shapes.size()) {
+      placed.resize(shapes.size());
+      for (size_t k = 0; k < shapes.size(); ++k) placed[k] = WorldPrimitive::Place(shapes[k], X_WL * shapes[k].X_LS);
+    } else {
+      // Only the pose changes (WorldPrimitive::Place's sizes and radii stay).
+      for (size_t k = 0; k < shapes.size(); ++k) {
+        const Eigen::Isometry3d X_WS = X_WL * shapes[k].X_LS;
+        placed[k].center_W = X_WS.translation();
+        placed[k].R_WS = X_WS.linear();
+      }
+    }
     center_W = placed.front().center_W;
     radius_m = 0.0;
     for (const WorldPrimitive& p : placed) {
@@ -66,18 +75,20 @@ double SpheresGap(const PlacedLink& a, const PlacedLink& b) {
   return (a.center_W - b.center_W).norm() - a.radius_m - b.radius_m;
 }
 
-// The same, given the bounding spheres' gap.
-double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double spheres, double cutoff_m) {
+// The same, given the bounding spheres' gap; a bound above enough_m (at
+// least cutoff_m) may be a smaller one above it (DistanceLowerBound).
+double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double spheres, double cutoff_m,
+                              double enough_m) {
   if (spheres > cutoff_m) return spheres;
   double best = std::numeric_limits<double>::infinity();
   for (const WorldPrimitive& pa : a.placed) {
-    for (const WorldPrimitive& pb : b.placed) best = std::min(best, DistanceLowerBound(pa, pb));
+    for (const WorldPrimitive& pb : b.placed) best = std::min(best, DistanceLowerBound(pa, pb, enough_m));
   }
   return std::max(best, spheres);
 }
 
-double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double cutoff_m) {
-  return LinkDistanceLowerBound(a, b, SpheresGap(a, b), cutoff_m);
+double LinkDistanceLowerBound(const PlacedLink& a, const PlacedLink& b, double cutoff_m, double enough_m) {
+  return LinkDistanceLowerBound(a, b, SpheresGap(a, b), cutoff_m, enough_m);
 }
 
 // The slack of FirstTouchedExcept is only worked out exactly for links this
@@ -107,6 +118,10 @@ struct CollisionScene::Impl {
   // Query objects only (the world is used for its dispatcher): moving links
   // carry user index -1, fixed links their link index.
   std::vector<std::unique_ptr<btCollisionObject>> moving_objects;
+  // The moving links' poses, handed to Bullet only when it is asked about
+  // them (most queries are answered by the bounds alone).
+  std::vector<Eigen::Isometry3d> moving_X_WL;
+  std::vector<bool> moving_posed;  // moving_objects[i] is at moving_X_WL[i]
   std::vector<std::unique_ptr<btCollisionObject>> fixed_objects;
   std::vector<btVector3> fixed_min, fixed_max;  // world AABBs of the fixed links
   // The same links as analytic primitives, in the same order.
@@ -143,7 +158,7 @@ struct CollisionScene::Impl {
   // max_distance_m: the analytic screen.
   bool MayBeWithin(size_t i, size_t j, double max_distance_m) const {
     const double cutoff = max_distance_m + kBulletScreenMargin_m;
-    return LinkDistanceLowerBound(moving_placed[i], fixed_placed[j], cutoff) <= cutoff;
+    return LinkDistanceLowerBound(moving_placed[i], fixed_placed[j], cutoff, cutoff) <= cutoff;
   }
 
   // Bullet's contacts of one pair within max_distance_m, appended to out.
@@ -154,6 +169,10 @@ struct CollisionScene::Impl {
     const btVector3 grow(std::max(0.0, max_distance_m), std::max(0.0, max_distance_m),
                          std::max(0.0, max_distance_m));
     btCollisionObject* moving_object = moving_objects[i].get();
+    if (!moving_posed[i]) {
+      moving_object->setWorldTransform(bullet::ToBt(moving_X_WL[i]));
+      moving_posed[i] = true;
+    }
     btVector3 min_a, max_a;
     moving_object->getCollisionShape()->getAabb(moving_object->getWorldTransform(), min_a, max_a);
     min_a -= grow;
@@ -209,6 +228,8 @@ CollisionScene::CollisionScene(const robots::RobotModel& moving, std::vector<int
     placed.Place(Eigen::Isometry3d::Identity());
     impl_->moving_placed.push_back(std::move(placed));
   }
+  impl_->moving_X_WL.assign(impl_->moving_objects.size(), Eigen::Isometry3d::Identity());
+  impl_->moving_posed.assign(impl_->moving_objects.size(), true);  // Bullet's objects start at identity
   impl_->PlaceMovingSphere();
   robots::Kinematics kin;
   robots::ForwardKinematics(fixed, X_WF, q_fixed, &kin);
@@ -235,9 +256,11 @@ CollisionScene::CollisionScene(const robots::RobotModel& moving, std::vector<int
 CollisionScene::~CollisionScene() = default;
 
 void CollisionScene::SetMoving(const robots::Kinematics& kin) {
+  impl_->moving_X_WL.resize(impl_->moving_objects.size());
+  impl_->moving_posed.assign(impl_->moving_objects.size(), false);
   for (size_t i = 0; i < impl_->moving_objects.size(); ++i) {
     const auto link = static_cast<size_t>(impl_->moving_links[i]);
-    impl_->moving_objects[i]->setWorldTransform(bullet::ToBt(kin.X_WL[link]));
+    impl_->moving_X_WL[i] = kin.X_WL[link];
     impl_->moving_placed[i].Place(kin.X_WL[link]);
   }
   impl_->PlaceMovingSphere();
@@ -300,6 +323,9 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
   std::array<size_t, 16> nearest_of;
   std::array<double, 16> nearest_bound;
   nearest_of.fill(m);
+  // The bounding spheres' gaps found on the way, for the pairs below.
+  std::array<double, 16 * 32> spheres;
+  const bool keep_spheres = slack_m && n <= 16 && m <= 32;
   if (slack_m) {
     // Each moving link's nearest fixed link by bounding spheres first: the
     // slack, and with it the horizon below, starts small.
@@ -309,13 +335,15 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
       for (size_t j = 0; j < m; ++j) {
         if (!(set_gap[j] <= far)) continue;
         const double g = SpheresGap(impl_->moving_placed[i], impl_->fixed_placed[j]);
+        if (keep_spheres) spheres[i * m + j] = g;
         if (g < nearest) {
           nearest = g;
           at = j;
         }
       }
       if (at == m) continue;
-      const double bound = LinkDistanceLowerBound(impl_->moving_placed[i], impl_->fixed_placed[at], nearest, far);
+      const double bound = LinkDistanceLowerBound(impl_->moving_placed[i], impl_->fixed_placed[at], nearest, far,
+                                                  std::numeric_limits<double>::infinity());
       (*slack_m)[i] = std::max(0.0, bound - cutoff);
       if (i < nearest_of.size() && !(nearest > far)) {
         nearest_of[i] = at;
@@ -338,9 +366,12 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
       // The primitives are only worked out where they could lower the slack.
       const double horizon =
           slack_m ? cutoff + std::min(kSlackHorizon_m, (*slack_m)[i]) : cutoff;
-      const double bound = i < nearest_of.size() && nearest_of[i] == j
-                               ? nearest_bound[i]
-                               : LinkDistanceLowerBound(impl_->moving_placed[i], fixed, horizon);
+      // A bound past the slack (or the cutoff) changes nothing below.
+      const double enough = slack_m ? cutoff + (*slack_m)[i] : cutoff;
+      const PlacedLink& link = impl_->moving_placed[i];
+      const double bound = i < nearest_of.size() && nearest_of[i] == j ? nearest_bound[i]
+                           : keep_spheres ? LinkDistanceLowerBound(link, fixed, spheres[i * m + j], horizon, enough)
+                                          : LinkDistanceLowerBound(link, fixed, horizon, enough);
       if (bound > cutoff) {
         if (slack_m) (*slack_m)[i] = std::min((*slack_m)[i], bound - cutoff);
         continue;

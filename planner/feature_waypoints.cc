@@ -1,6 +1,7 @@
 #include "naobox/planner/feature_waypoints.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -71,6 +72,17 @@ JointMoveChecker::JointMoveChecker(const robots::RobotModel& moving, const Eigen
   }
 }
 
+namespace {
+// Regions tested per sample after the hint, and of the latest ones: far
+// fewer than a query costs (more find next to nothing more).
+constexpr size_t kRegionsTried = 4;
+// Regions tried either side of the sample's fraction on the previous move.
+constexpr size_t kNeighboursTried = 4;
+// The regions are only kept for chains of at most this many dofs (an arm
+// has 5, a leg 6): their lever dofs' values live on the stack.
+constexpr size_t kMaxLeverDofs = 8;
+}  // namespace
+
 // Regions of configurations known clear: around each centre (the lever
 // dofs' values), link i may move up to slack[i].
 struct JointMoveChecker::ClearRegions {
@@ -78,33 +90,48 @@ struct JointMoveChecker::ClearRegions {
   std::vector<double> slack_m;  // levers_.size() per region
   size_t count = 0;
   size_t hint = 0;  // the region that cleared the latest sample
+  // The regions that cleared (or were made at) the samples of the previous
+  // move and of this one, by the sample's fraction s of its move: a move
+  // from the same reference to the neighbouring waypoint passes them at
+  // about the same s (where the hint's neighbours are often other moves').
+  struct Used {
+    double s;
+    size_t region;
+    bool operator<(const Used& o) const { return s < o.s; }
+  };
+  std::vector<Used> previous, current;
+  // A move's buffers, kept between moves (a plan checks hundreds).
+  robots::Kinematics kin;
+  Eigen::VectorXd q;
+  std::vector<double> per_sample_m, samples_per_m, query_slack_m;
 };
 
-namespace {
-// Regions tested per sample beyond the hint: far fewer than a query costs.
-constexpr size_t kRegionsTried = 24;
-}  // namespace
-
-int JointMoveChecker::Cleared(const Eigen::VectorXd& q, const std::vector<double>& per_sample_m) const {
+int JointMoveChecker::Cleared(const Eigen::VectorXd& q, double s, const std::vector<double>& samples_per_m) const {
   ClearRegions& c = *cleared_;
   const size_t dofs = lever_dofs_.size(), links = levers_.size();
   const size_t n = c.count;
-  if (n == 0) return -1;
+  if (n == 0 || dofs > kMaxLeverDofs) return -1;
+  // q's lever dofs, in the centres' order.
+  std::array<double, kMaxLeverDofs> q_lever;
+  for (size_t d = 0; d < dofs; ++d) q_lever[d] = q[lever_dofs_[d]];
   // The further samples of this move that stay in region r (-1: q is not in it).
   const auto inside = [&](size_t r) {
     const double* centre = &c.centres[r * dofs];
     const double* slack = &c.slack_m[r * links];
+    std::array<double, kMaxLeverDofs> away;
+    for (size_t d = 0; d < dofs; ++d) away[d] = std::abs(q_lever[d] - centre[d]);
     double further = INFINITY;
     // The tip first: it is nearest the obstacles, so a region it leaves is
     // rejected after one link.
     for (size_t i = links; i-- > 0;) {
       double moved = 0.0;
-      for (const Lever& lever : levers_[i]) moved += std::abs(q[lever.dof] - centre[lever.column]) * lever.reach_m;
+      for (const Lever& lever : levers_[i]) moved += away[static_cast<size_t>(lever.column)] * lever.reach_m;
       const double left = slack[i] - (moved * (1.0 + 1e-9) + 1e-15);
       if (left <= 0.0) return -1;
-      // Each sample moves link i at most per_sample_m[i] (the same weighted
-      // distance), so this many more stay inside.
-      further = std::min(further, left / per_sample_m[i]);
+      // Each sample moves link i at most 1 / samples_per_m[i] (the same
+      // weighted distance), so this many more stay inside (the product's
+      // rounding lies far inside the inflation of that move).
+      further = std::min(further, left * samples_per_m[i]);
     }
     return static_cast<int>(std::min(further, 1e9));
   };
@@ -124,10 +151,24 @@ int JointMoveChecker::Cleared(const Eigen::VectorXd& q, const std::vector<double
       return further;
     }
   }
+  // Then those that cleared the previous move near the same fraction.
+  const std::vector<ClearRegions::Used>& used = c.previous;
+  const size_t mid = static_cast<size_t>(std::lower_bound(used.begin(), used.end(), ClearRegions::Used{s, 0}) - used.begin());
+  for (size_t k = 0; k < 2 * kNeighboursTried; ++k) {
+    // mid, mid - 1, mid + 1, mid - 2, ...
+    const size_t step = (k + 1) / 2;
+    if (k % 2 == 1 ? step > mid : mid + step >= used.size()) continue;
+    const size_t r = used[k % 2 == 1 ? mid - step : mid + step].region;
+    if (const int further = inside(r); further >= 0) {
+      c.hint = r;
+      return further;
+    }
+  }
   return -1;
 }
 
 void JointMoveChecker::AddCleared(const Eigen::VectorXd& q, const std::vector<double>& slack_m) const {
+  if (lever_dofs_.size() > kMaxLeverDofs) return;
   for (double s : slack_m) {
     if (!(s > 0.0)) return;  // a region of nothing
   }
@@ -138,43 +179,58 @@ void JointMoveChecker::AddCleared(const Eigen::VectorXd& q, const std::vector<do
 }
 
 bool JointMoveChecker::operator()(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
+  ClearRegions& c = *cleared_;
   double largest = 0.0;
   for (Eigen::Index i = 0; i < from.size(); ++i) largest = std::max(largest, std::abs(to[i] - from[i]));
   const int intervals = std::max(1, static_cast<int>(std::ceil(largest / resolution_rad_ - 1e-9)));
   // How far a point of each moving link can move between samples, inflated
   // a little against rounding.
-  std::vector<double> per_sample_m(levers_.size(), 0.0);
+  std::vector<double>& per_sample_m = c.per_sample_m;
+  per_sample_m.assign(levers_.size(), 0.0);
   for (size_t i = 0; i < levers_.size(); ++i) {
     for (const Lever& lever : levers_[i]) per_sample_m[i] += std::abs(to[lever.dof] - from[lever.dof]) * lever.reach_m;
     per_sample_m[i] = per_sample_m[i] / intervals * (1.0 + 1e-9) + 1e-15;
   }
-  robots::Kinematics kin;
-  kin.X_WL.resize(moving_->links().size());
-  kin.axis_W.resize(static_cast<size_t>(moving_->num_dofs()));
-  kin.p_WJ.resize(static_cast<size_t>(moving_->num_dofs()));
-  kin.X_WL[0] = X_WB_;
-  Eigen::VectorXd q(from.size());
-  std::vector<double> slack_m;
-  size_t start_hint = cleared_->hint;  // where this move's first sample was cleared
+  c.samples_per_m.resize(per_sample_m.size());
+  for (size_t i = 0; i < per_sample_m.size(); ++i) c.samples_per_m[i] = 1.0 / per_sample_m[i];
+  robots::Kinematics& kin = c.kin;
+  if (kin.X_WL.empty()) {
+    kin.X_WL.resize(moving_->links().size());
+    kin.axis_W.resize(static_cast<size_t>(moving_->num_dofs()));
+    kin.p_WJ.resize(static_cast<size_t>(moving_->num_dofs()));
+    kin.X_WL[0] = X_WB_;
+  }
+  Eigen::VectorXd& q = c.q;
+  q.resize(from.size());
+  std::vector<double>& slack_m = c.query_slack_m;
+  size_t start_hint = c.hint;  // where this move's first sample was cleared
+  c.current.clear();
+  const auto done = [&c] { std::swap(c.previous, c.current); };
   for (int k = 0; k <= intervals;) {
     const double s = static_cast<double>(k) / intervals;
-    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = from[i] + s * (to[i] - from[i]);
-    if (const int further = Cleared(q, per_sample_m); further >= 0) {
-      if (k == 0) start_hint = cleared_->hint;
+    // The regions only look at the lever dofs; the rest waits for a query.
+    for (int d : lever_dofs_) q[d] = from[d] + s * (to[d] - from[d]);
+    if (const int further = Cleared(q, s, c.samples_per_m); further >= 0) {
+      if (k == 0) start_hint = c.hint;
+      c.current.push_back({s, c.hint});
       const int skip = std::min(further, intervals - k);
       *queries_ += 1 + skip;
       k += 1 + skip;
       continue;
     }
     ++*queries_;
+    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = from[i] + s * (to[i] - from[i]);
     robots::ForwardKinematicsOfLinks(*moving_, q, posed_links_, &kin);
     scene_->SetMoving(kin);
     if (scene_->FirstTouchedExcept(allowed_, clearance_m_, &slack_m) >= 0) {
-      cleared_->hint = start_hint;
+      c.hint = start_hint;
+      done();
       return false;
     }
+    const size_t before = c.count;
     AddCleared(q, slack_m);
-    if (k == 0 && cleared_->count > 0) start_hint = cleared_->count - 1;
+    if (c.count > before) c.current.push_back({s, before});
+    if (k == 0 && c.count > 0) start_hint = c.count - 1;
     int skip = intervals - k;
     for (size_t i = 0; i < slack_m.size(); ++i) {
       const double samples = slack_m[i] / per_sample_m[i];
@@ -184,7 +240,8 @@ bool JointMoveChecker::operator()(const Eigen::VectorXd& from, const Eigen::Vect
     k += 1 + skip;
   }
   // The next move likely starts where this one did (the same reference).
-  cleared_->hint = start_hint;
+  c.hint = start_hint;
+  done();
   return true;
 }
 

@@ -86,7 +86,7 @@ double Depth(const Eigen::Vector3d& p, const WorldPrimitive& s, Eigen::Vector3d*
 // The separating-axis gaps of two boxes over the face normals of each and
 // the cross products of their edge directions (Ericson 4.4.1), worked out in
 // a's frame: the same 15 axes as GapAlong's, at a quarter of the cost.
-double BoxBoxGap(const WorldPrimitive& a, const WorldPrimitive& b) {
+double BoxBoxGap(const WorldPrimitive& a, const WorldPrimitive& b, double enough_m) {
   const Eigen::Matrix3d R = a.R_WS.transpose() * b.R_WS;  // R(i, j) = a_i . b_j
   const Eigen::Matrix3d abs_R = R.cwiseAbs();
   const Eigen::Vector3d t = a.R_WS.transpose() * (b.center_W - a.center_W);
@@ -95,6 +95,7 @@ double BoxBoxGap(const WorldPrimitive& a, const WorldPrimitive& b) {
   double best = -INFINITY;
   for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(t[i]) - ha[i] - abs_R.row(i).dot(hb));
   for (int j = 0; j < 3; ++j) best = std::max(best, std::abs(R.col(j).dot(t)) - hb[j] - abs_R.col(j).dot(ha));
+  if (best > enough_m) return best;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       // a_i x b_j in a's frame, from R's entries (no cancellation when the
@@ -254,20 +255,24 @@ ClosestPoints SphereDistance(const WorldPrimitive& a, const WorldPrimitive& b) {
   return out;
 }
 
-double DistanceLowerBound(const WorldPrimitive& a, const WorldPrimitive& b) {
+double DistanceLowerBound(const WorldPrimitive& a, const WorldPrimitive& b, double enough_m) {
   if (a.type == ShapeType::kSphere) return SphereDistance(a, b).distance_m;
   if (b.type == ShapeType::kSphere) return SphereDistance(b, a).distance_m;
+  // The bound is the largest of the gaps below: once one passes enough_m,
+  // the rest cannot bring it back under.
   double best = -INFINITY;
   GapAlong(a, b, b.center_W - a.center_W, &best);
+  if (best > enough_m) return best;
   // Face normals and edge directions of each, and the cross products of the
   // edge directions: the 15 axes of the box-box test (Ericson 4.4.1), with a
   // cylinder's axis standing in for a box's three.
-  if (a.type == ShapeType::kBox && b.type == ShapeType::kBox) return std::max(best, BoxBoxGap(a, b));
+  if (a.type == ShapeType::kBox && b.type == ShapeType::kBox) return std::max(best, BoxBoxGap(a, b, enough_m));
   if (a.type == ShapeType::kBox) {
     best = std::max(best, BoxCylinderGap(a, b));
   } else if (b.type == ShapeType::kBox) {
     best = std::max(best, BoxCylinderGap(b, a));
   }
+  if (best > enough_m) return best;
   // Two cylinders: their axes and its cross product (a box's pairs are done above).
   const bool cylinders = a.type == ShapeType::kCylinder && b.type == ShapeType::kCylinder;
   const int na = cylinders ? 1 : 0;

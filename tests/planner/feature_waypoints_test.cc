@@ -1,5 +1,6 @@
 #include "naobox/planner/feature_waypoints.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -86,6 +87,45 @@ TEST(FeatureWaypointsTest, JointMovesAreCheckedAtTheResolution) {
   for (size_t l = 0; l < Nao().links().size(); ++l) all.push_back(static_cast<int>(l));
   const JointMoveChecker anything(Nao(), testing::RedPose(), &scene, all, 0.005);
   EXPECT_TRUE(anything(q, punch));
+}
+
+// The checker skips samples by its bound and by the regions cleared on
+// earlier moves: its answers are those of querying every sample, on the
+// moves the extraction makes (from one reference to each earlier waypoint
+// of a potential-field path round blue's guard, side by side).
+TEST(FeatureWaypointsTest, SkippedSamplesAnswerAsEveryQueriedSample) {
+  PunchRequest request;
+  request.planner = PathPlanner::kPotentialField;
+  const PunchPlan plan = PlanPunch(Nao(), testing::RedPose(), Pose("guard"), testing::Blue(), request);
+  ASSERT_EQ(plan.status, PlanStatus::kReachedTarget);
+  const std::vector<Eigen::VectorXd>& path = plan.raw_waypoints;
+  CollisionScene scene(Nao(), plan.limb_links, Nao(), testing::BluePose(), Pose("guard"));
+  const std::vector<int> allowed{plan.target_link};
+  const double resolution = request.feature_check_resolution_rad, clearance = request.feature_clearance_m;
+  const JointMoveChecker check(Nao(), testing::RedPose(), &scene, allowed, resolution, clearance);
+  const auto every_sample = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+    const int intervals =
+        std::max(1, static_cast<int>(std::ceil((to - from).cwiseAbs().maxCoeff() / resolution - 1e-9)));
+    for (int k = 0; k <= intervals; ++k) {
+      const double s = static_cast<double>(k) / intervals;
+      Eigen::VectorXd at(from.size());
+      for (Eigen::Index i = 0; i < at.size(); ++i) at[i] = from[i] + s * (to[i] - from[i]);
+      scene.SetMoving(testing::RedPose(), at);
+      if (scene.FirstTouchedExcept(allowed, clearance) >= 0) return false;
+    }
+    return true;
+  };
+  int free = 0, blocked = 0;
+  for (const size_t reference : {path.size() - 1, path.size() / 2}) {
+    for (size_t i = reference; i-- > 0;) {
+      const bool expected = every_sample(path[reference], path[i]);
+      EXPECT_EQ(check(path[reference], path[i]), expected) << reference << " to " << i;
+      (expected ? free : blocked) += 1;
+    }
+  }
+  // Both answers come up.
+  EXPECT_GT(free, 50);
+  EXPECT_GT(blocked, 10);
 }
 
 }  // namespace

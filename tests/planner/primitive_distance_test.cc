@@ -108,6 +108,34 @@ TEST(PrimitiveDistanceTest, SegmentSegmentMatchesCapsuleGjk) {
   }
 }
 
+// A bound asked to stop above enough_m is the full bound wherever that is
+// at most enough_m, and above enough_m (never above the full bound) elsewhere.
+TEST(PrimitiveDistanceTest, AnEarlyBoundIsTheFullOneUpToEnough) {
+  std::mt19937 rng(5);
+  const ShapeType types[] = {ShapeType::kSphere, ShapeType::kBox, ShapeType::kCylinder};
+  int early = 0;
+  for (ShapeType ta : types) {
+    for (ShapeType tb : types) {
+      for (int k = 0; k < 2000; ++k) {
+        const WorldPrimitive a = WorldPrimitive::Place(MakeShape(ta, rng), RandomPose(rng, 0.15));
+        const WorldPrimitive b = WorldPrimitive::Place(MakeShape(tb, rng), RandomPose(rng, 0.15));
+        const double full = DistanceLowerBound(a, b);
+        for (double enough : {-0.01, 0.0, 0.005, 0.03}) {
+          const double bound = DistanceLowerBound(a, b, enough);
+          if (full <= enough) {
+            EXPECT_EQ(bound, full) << k;
+          } else {
+            EXPECT_GT(bound, enough) << k;
+            EXPECT_LE(bound, full) << k;
+            early += bound != full;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(early, 1000);  // the early answers are taken
+}
+
 // Every pair of primitive types, sharp: the lower bound is never above GJK's
 // distance, and it is exact where a sphere takes part.
 TEST(PrimitiveDistanceTest, LowerBoundsNeverExceedGjk) {

@@ -60,9 +60,10 @@ class JointMoveChecker {
     double reach_m = 0.0;  // farthest a point of the link can be from the joint
   };
   struct ClearRegions;  // the regions cleared so far, shared by copies
-  // How many samples after q (per_sample_m: each one's move per link) a
-  // cleared region holds with q; -1 when q is in none.
-  int Cleared(const Eigen::VectorXd& q, const std::vector<double>& per_sample_m) const;
+  // How many samples after q (at fraction s of its move; samples_per_m: per
+  // link, the samples per metre it moves) a cleared region holds with q; -1
+  // when q is in none.
+  int Cleared(const Eigen::VectorXd& q, double s, const std::vector<double>& samples_per_m) const;
   void AddCleared(const Eigen::VectorXd& q, const std::vector<double>& slack_m) const;
   const robots::RobotModel* moving_;
   std::vector<int> posed_links_;  // the scene's moving links and their parents, parents first

@@ -8,6 +8,8 @@
 // (segment-segment) and 4.4 / 5.2.1 (separating axes).
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -59,6 +61,8 @@ ClosestPoints SphereDistance(const WorldPrimitive& a, const WorldPrimitive& b);
 // they may overlap): exact for pairs with a sphere, and for cylinder pairs
 // whose closest points lie on their curved sides; separating-axis gaps
 // otherwise. Never above the true distance (up to rounding, ~1e-15 m).
-double DistanceLowerBound(const WorldPrimitive& a, const WorldPrimitive& b);
+// A bound above enough_m may come back early, before the rest of the axes
+// are tried: the same value wherever it is at most enough_m.
+double DistanceLowerBound(const WorldPrimitive& a, const WorldPrimitive& b, double enough_m = INFINITY);
 
 }  // namespace naobox::planner
