@@ -513,8 +513,11 @@ std::vector<Footstep> PlanFootsteps(double left_m, double right_m, double move_m
   const double goal[2] = {left_m + move_m, right_m + move_m};
   const auto index = [](Side s) { return s == Side::kLeft ? 0 : 1; };
   // The foot that leads from a staggered stance: behind when going forward.
+  // Feet within 5 mm of each other count as level (measured feet are never
+  // exactly so).
+  constexpr double kLevel_m = 0.005;
   Side foot = lead;
-  if (std::abs(left_m - right_m) > kArrived_m) {
+  if (std::abs(left_m - right_m) > kLevel_m) {
     const bool left_behind = left_m < right_m;
     foot = left_behind == (move_m > 0) ? Side::kLeft : Side::kRight;
   }

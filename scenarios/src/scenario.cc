@@ -395,7 +395,14 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
   } else if (const YAML::Node move_node = an["move"]) {
     a->kind = Action::Kind::kMove;
     const std::string pf = field + ".move";
-    r.RequireMap(move_node, pf, {"forward_m", "left_m", "turn_deg", "stride_m", "lead"});
+    r.RequireMap(move_node, pf, {"forward_m", "left_m", "turn_deg", "stride_m", "lead", "gait", "step_s"});
+    if (move_node["gait"]) a->move.zmp_gait = r.Choice(move_node["gait"], pf + ".gait", "gait", {"zmp", "static"}) == "zmp";
+    if (const YAML::Node step_s = move_node["step_s"]) {
+      if (!a->move.zmp_gait) r.Fail(step_s, pf + ".step_s", "is the zmp gait's: a static step takes 2 s");
+      const double period = r.Number(step_s, pf + ".step_s", MoveAction::kStepRange);
+      a->move.gait.single_support_s = MoveAction::kSingleSupportShare * period;
+      a->move.gait.double_support_s = period - a->move.gait.single_support_s;
+    }
     planner::WalkDef& walk = a->move.walk;
     if (move_node["forward_m"]) walk.forward_m = r.Number(move_node["forward_m"], pf + ".forward_m", MoveAction::kForwardRange);
     if (move_node["left_m"]) walk.left_m = r.Number(move_node["left_m"], pf + ".left_m", MoveAction::kLeftRange);

@@ -162,6 +162,7 @@ struct Simulation::Impl {
   // Plans and starts one step; false when it cannot be planned (recorded).
   bool StartStep(int robot, double at_s, planner::StepDef def, int move);
   void StartMove(const Action& action);
+  void StartGait(MoveRecord* move);
   void AdvanceMoves();
   void InterruptMoves(const Action& by);
   void MeasureSteps();
@@ -275,8 +276,60 @@ void Simulation::Impl::StartMove(const Action& action) {
   move.footsteps = planner::PlanWalk(SolePose(*arena, r, planner::Side::kLeft), SolePose(*arena, r, planner::Side::kRight),
                                      move.forward_W, action.move.walk);
   move.next_at_s = arena->time_s();
+  if (action.move.zmp_gait) {
+    StartGait(&move);
+    moves.push_back(std::move(move));
+    return;
+  }
   moves.push_back(std::move(move));
   AdvanceMoves();
+}
+
+// A ZMP walk: planned whole from the state now, its legs commanded at once;
+// each footstep recorded where it is planned to land.
+void Simulation::Impl::StartGait(MoveRecord* move) {
+  const Action& action = *move->action;
+  const int r = action.robot;
+  const robots::RobotModel& model = *models[static_cast<size_t>(r)];
+  const arena::RobotState& me = arena->state(r);
+  planner::GaitDef def = action.move.gait;
+  def.tick_s = arena->def().servo.tick_s;
+  def.max_step_deg = arena->def().servo.max_step_deg;
+  def.speed_limit_rad_s = arena->servo(r).limit_rad_s();
+  const planner::GaitPlan plan = planner::PlanGait(model, me.X_WB, me.q, move->footsteps, def);
+  const double t = arena->time_s();
+  if (plan.status != planner::StepStatus::kOk) {
+    move->status = "step_failed";
+    move->note = "gait: " + plan.message;
+    move->end_s = t;
+    return;
+  }
+  std::vector<int> leg_dofs;
+  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
+  }
+  robots::JointTrajectory legs = robots::Select(plan.trajectory, leg_dofs);
+  legs.t_start_s = NextTick(t, def.tick_s);
+  const int index = static_cast<int>(moves.size());
+  Eigen::Isometry3d soles[2] = {SolePose(*arena, r, planner::Side::kLeft), SolePose(*arena, r, planner::Side::kRight)};
+  for (size_t k = 0; k < move->footsteps.size(); ++k) {
+    const planner::WalkStep& footstep = move->footsteps[k];
+    StepRecord record;
+    record.robot = r;
+    record.at_s = k == 0 ? t : legs.t_start_s + plan.landed_s[k - 1];
+    // How far it goes from where the foot stood, in the heading at the start.
+    Eigen::Isometry3d& sole = soles[footstep.foot == planner::Side::kLeft ? 0 : 1];
+    planner::AimStep(me.X_WB, sole, footstep, &record.def);
+    sole = footstep.X_WSole;
+    record.move = index;
+    record.plan_status = "ok";
+    record.t_end_s = legs.t_start_s + plan.landed_s[k];
+    record.planned_W = move->footsteps[k].X_WSole.translation();
+    steps.push_back(std::move(record));
+  }
+  move->next = move->footsteps.size();
+  move->next_at_s = legs.end_s();
+  arena->CommandTrajectory(r, std::move(legs));
 }
 
 // Each moving robot's next footstep once its last one has been taken; the
@@ -326,11 +379,26 @@ void Simulation::Impl::InterruptMoves(const Action& by) {
     }
   }
   if (!legs) return;
-  for (MoveRecord& move : moves) {
+  const double t = arena->time_s();
+  for (size_t i = 0; i < moves.size(); ++i) {
+    MoveRecord& move = moves[i];
     if (move.status != "moving" || move.action->robot != by.robot) continue;
     move.status = "interrupted";
     move.note = by.index >= 0 ? "by actions[" + std::to_string(by.index) + "]" : "by a later motion";
-    move.end_s = arena->time_s();
+    move.end_s = t;
+    if (!move.action->move.zmp_gait) continue;
+    // A zmp walk's footsteps were recorded when it was planned: those not
+    // yet down were not taken.
+    move.next = 0;
+    for (StepRecord& step : steps) {
+      if (step.move != static_cast<int>(i)) continue;
+      if (step.t_end_s <= t) {
+        ++move.next;
+      } else {
+        step.plan_status = "interrupted";
+        step.note = move.note;
+      }
+    }
   }
 }
 
@@ -677,7 +745,8 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
   }
   j["strikes"] = strikes;
 
-  // Only with step or move actions: a scenario without them reports as it always has.
+  // Only with step or move actions: a scenario without them reports as it
+  // always has. (Not "steps": that is the physics step count.)
   if (!m.steps.empty()) {
     Json steps = Json::array();
     for (const StepRecord& step : m.steps) {
@@ -699,7 +768,7 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
           step.landed_W ? Json((*step.landed_W - step.planned_W).head<2>().norm()) : Json(nullptr);
       steps.push_back(sj);
     }
-    j["steps"] = steps;
+    j["footsteps"] = steps;
   }
   if (!m.moves.empty()) {
     Json moves = Json::array();

@@ -1,7 +1,7 @@
 # Planner unit tests: pure functions, no physics.
 naobox_test(planner_test
   SOURCES ik_test.cc collision_test.cc potential_field_test.cc feature_waypoints_test.cc
-          timing_test.cc punch_test.cc whole_body_test.cc momentum_bound_test.cc swing_test.cc
+          timing_test.cc punch_test.cc whole_body_test.cc gait_test.cc momentum_bound_test.cc swing_test.cc
           repertoire_test.cc
   LIBS naobox::planner)
 

@@ -29,8 +29,8 @@ TEST(StepAction, StepsBackAndForwardAndStands) {
   Simulation sim(ParseScenario(kSteps, "steps.yaml"));
   ASSERT_TRUE(sim.RunToEnd().ok);
   const nlohmann::json report = nlohmann::json::parse(sim.ReportJson());
-  ASSERT_EQ(report["steps"].size(), 3u);
-  for (const auto& step : report["steps"]) {
+  ASSERT_EQ(report["footsteps"].size(), 3u);
+  for (const auto& step : report["footsteps"]) {
     SCOPED_TRACE(step.dump());
     EXPECT_EQ(step["plan_status"], "ok");
     ASSERT_FALSE(step["landing_error_m"].is_null());
@@ -39,8 +39,8 @@ TEST(StepAction, StepsBackAndForwardAndStands) {
   EXPECT_FALSE(report["robots"]["red"]["fell"].get<bool>());
   // Each step starts from where the last one left the feet: the right foot
   // ends 3 cm ahead of where its step back put it.
-  const double right_back_x = report["steps"][0]["landed_sole_m"][0].get<double>();
-  const double right_end_x = report["steps"][2]["landed_sole_m"][0].get<double>();
+  const double right_back_x = report["footsteps"][0]["landed_sole_m"][0].get<double>();
+  const double right_end_x = report["footsteps"][2]["landed_sole_m"][0].get<double>();
   EXPECT_NEAR(right_end_x - right_back_x, 0.03, kStepPlacement_m);
   EXPECT_TRUE(sim.strikes().empty());
 }

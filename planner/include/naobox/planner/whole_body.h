@@ -151,8 +151,8 @@ std::string StepStatusName(StepStatus status);
 // the floor's forward direction than it started (< 0: back). The feet never
 // split more than `max_split_m` along it, so the longest step, from one
 // staggered stance to the other, is twice that: a walk whose feet pass,
-// gaining max_split_m per step. From level feet `lead` steps first; from a
-// staggered stance the foot behind goes first forward, the one in front back.
+// gaining max_split_m per step. From level feet (within 5 mm) `lead` steps
+// first; from a staggered stance the foot behind goes first forward, the one in front back.
 // Positions are along the forward direction, from any common origin.
 struct Footstep {
   Side foot = Side::kLeft;

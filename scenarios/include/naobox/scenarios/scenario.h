@@ -13,6 +13,7 @@
 #include "naobox/arena/arena.h"
 #include "naobox/input/diagnostic.h"
 #include "naobox/planner/punch.h"
+#include "naobox/planner/gait.h"
 #include "naobox/planner/whole_body.h"
 #include "naobox/referee/referee.h"
 #include "naobox/robots/robot_model.h"
@@ -73,10 +74,18 @@ struct StepAction {
 // start heading, turned turn_rad.
 struct MoveAction {
   planner::WalkDef walk;  // forward_m, left_m, turn_rad, stride_m, lead
+  // zmp: the whole walk planned at its start by ZMP preview control
+  // (planner::PlanGait), open loop, a step every step_s; static: the step
+  // action's quasi-static steps, each planned when the last one ends.
+  bool zmp_gait = true;
+  planner::GaitDef gait;
+  static constexpr input::Range kStepRange{0.2, 2.0, false, "s"};
   static constexpr input::Range kForwardRange{-1.0, 1.0, false, "m"};
   static constexpr input::Range kLeftRange{-0.3, 0.3, false, "m"};
   static constexpr input::Range kTurnRange{-180.0, 180.0, false, "deg"};
   static constexpr input::Range kStrideRange{0.0, 0.1, true, "m"};
+  // A zmp step's share of single support (the rest: both feet down).
+  static constexpr double kSingleSupportShare = 0.75;
 };
 
 struct KickAction {
