@@ -1,11 +1,12 @@
 // The planner on the Table I requests (docs/planner.md): one IK step, a
 // collision query, and each of the four punches planned end to end; the
 // whole-body leg IK and the step and kick plans of scenarios/step_strike.yaml
-// and scenarios/kick.yaml.
+// and scenarios/kick.yaml; the ZMP walk of scenarios/footwork.yaml.
 #include <benchmark/benchmark.h>
 
 #include "../planner/test_setup.h"
 #include "naobox/planner/collision.h"
+#include "naobox/planner/gait.h"
 #include "naobox/planner/ik.h"
 #include "naobox/planner/punch.h"
 #include "naobox/planner/whole_body.h"
@@ -138,5 +139,33 @@ void BM_PlanKick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PlanKick)->Unit(benchmark::kMillisecond);
+
+// scenarios/footwork.yaml's walk in: 31 cm in 8 steps, the ZMP preview
+// gains (a Riccati solve) and the legs at every tick.
+void BM_PlanGait(benchmark::State& state) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = planner::testing::RedPose();
+  robots::Kinematics kin;
+  robots::ForwardKinematics(Nao(), X_WB, q, &kin);
+  const auto sole = [&](robots::LimbId leg) { return kin.X_WL[static_cast<size_t>(Nao().limb(leg).tip_link)]; };
+  planner::WalkDef walk;
+  walk.forward_m = 0.31;
+  const std::vector<planner::WalkStep> steps =
+      planner::PlanWalk(sole(robots::LimbId::kLLeg), sole(robots::LimbId::kRLeg), Eigen::Vector3d::UnitX(), walk);
+  for (auto _ : state) {
+    const planner::GaitPlan plan = planner::PlanGait(Nao(), X_WB, q, steps, planner::GaitDef{});
+    benchmark::DoNotOptimize(plan.trajectory.samples.data());
+    state.counters["ticks"] = static_cast<double>(plan.trajectory.samples.size());
+  }
+}
+BENCHMARK(BM_PlanGait)->Unit(benchmark::kMillisecond);
+
+void BM_PreviewGains(benchmark::State& state) {
+  for (auto _ : state) {
+    const planner::PreviewGains gains = planner::ComputePreviewGains(0.02, 0.26, 1.6);
+    benchmark::DoNotOptimize(gains.Gp.data());
+  }
+}
+BENCHMARK(BM_PreviewGains)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
