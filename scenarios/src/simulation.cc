@@ -235,12 +235,7 @@ bool Simulation::Impl::StartStep(int r, double at_s, planner::StepDef def, int m
     steps.push_back(std::move(record));
     return false;
   }
-  // The legs only: the arms keep what they were doing.
-  std::vector<int> leg_dofs;
-  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
-  }
-  robots::JointTrajectory legs = robots::Select(plan.trajectory, leg_dofs);
+  robots::JointTrajectory legs = LegsOf(model, plan.trajectory);
   legs.t_start_s = NextTick(arena->time_s(), def.tick_s);
   record.t_end_s = legs.end_s();
   record.planned_W = plan.X_WStepped.translation();
@@ -304,11 +299,7 @@ void Simulation::Impl::StartGait(MoveRecord* move) {
     move->end_s = t;
     return;
   }
-  std::vector<int> leg_dofs;
-  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
-  }
-  robots::JointTrajectory legs = robots::Select(plan.trajectory, leg_dofs);
+  robots::JointTrajectory legs = LegsOf(model, plan.trajectory);
   legs.t_start_s = NextTick(t, def.tick_s);
   const int index = static_cast<int>(moves.size());
   Eigen::Isometry3d soles[2] = {SolePose(*arena, r, planner::Side::kLeft), SolePose(*arena, r, planner::Side::kRight)};

@@ -165,11 +165,7 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   if (!punch.ok()) return;
 
   const double t0 = NextTick(arena->time_s(), tick);
-  std::vector<int> leg_dofs;
-  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
-  }
-  robots::JointTrajectory legs = robots::Select(step_plan.trajectory, leg_dofs);
+  robots::JointTrajectory legs = LegsOf(model, step_plan.trajectory);
   legs.t_start_s = t0;
   robots::JointTrajectory arm = punch.trajectory;
   arm.t_start_s = t0 + static_cast<double>(k_punch) * tick;
@@ -388,5 +384,13 @@ void StrikeTracker::Update(arena::Arena* arena_ptr) {
 }
 
 double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
+
+robots::JointTrajectory LegsOf(const robots::RobotModel& model, const robots::JointTrajectory& plan) {
+  std::vector<int> leg_dofs;
+  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
+  }
+  return robots::Select(plan, leg_dofs);
+}
 
 }  // namespace naobox::scenarios

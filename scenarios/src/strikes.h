@@ -36,6 +36,10 @@ StepStrikePlan PlanStepStrikeAction(const Action& action, const arena::Arena& ar
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick);
 
+// The legs' joints of a whole-body plan (both legs, root side first): the
+// arms keep what they were doing.
+robots::JointTrajectory LegsOf(const robots::RobotModel& model, const robots::JointTrajectory& plan);
+
 class StrikeTracker {
  public:
   // Plans the action from the arena's current state and commands it.
