@@ -20,7 +20,8 @@ using Json = nlohmann::json;
 
 // As the step action's (tests/scenarios/step_action_test.cc). Measured: each
 // footstep within 1.3 mm (static) and 1.6 mm (zmp), each move's end place
-// within 1.1 and 1.5 mm.
+// within 1.1 and 1.5 mm; in the bundled footwork, after the blows, 4.3 mm
+// and 4.1 mm.
 constexpr double kStepPlacement_m = 0.01;
 // Where a move ends against where it was sent (the footwork issue's bound).
 constexpr double kPlace_m = 0.03;
