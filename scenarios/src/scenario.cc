@@ -310,7 +310,8 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
 // The keys that name what an action does: exactly one per action.
 const std::vector<std::string> kActionKinds = {"pose", "punch", "step_strike", "kick", "step", "move", "push"};
 
-// An action's keys besides its kind's: the pose's joint changes.
+// The keys an action's mapping may hold: `keys` (at_s, robot), the pose's
+// joint changes, and the kinds.
 std::vector<std::string> ActionKeys(std::vector<std::string> keys) {
   keys.insert(keys.end(), {"joints_deg", "joints_offset_deg"});
   keys.insert(keys.end(), kActionKinds.begin(), kActionKinds.end());

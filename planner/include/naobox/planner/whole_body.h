@@ -4,6 +4,7 @@
 // it), solved by leg IK that keeps both soles flat and the stance foot fixed.
 #pragma once
 
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -100,9 +101,6 @@ struct StepDef {
   double step_m = 0.04;         // how far it moves forward (x of the torso frame); < 0: back
   double left_m = 0.0;          // and to the left (y of the torso frame, on the floor); < 0: right
   double turn_rad = 0.0;        // the foot's turn about the vertical, counter-clockwise from above
-  // The leg IK's largest residual accepted with the foot in the air (m, rad):
-  // on the floor it is 0.1 mm, far below what the servos track.
-  double airborne_ik_acceptance_m = 1e-4;
   double lift_m = 0.012;        // sole clearance during the swing
   double shift_s = 0.6;         // CoM from between the feet to over the stance foot
   // Over the stance foot, the CoM sits this far inside the sole's line
@@ -174,7 +172,7 @@ struct WalkDef {
   double turn_rad = 0.0;
   double stride_m = 0.1;        // forward: a foot's longest step (the feet split half of it)
   double side_step_m = 0.03;    // sideways: the most the feet part
-  double turn_step_rad = 20.0 * 3.14159265358979323846 / 180.0;  // turning: the most a foot turns in one step
+  double turn_step_rad = std::numbers::pi / 9;  // turning: the most a foot turns in one step (20 deg)
   Side lead = Side::kLeft;      // the first foot, straight from level feet
 };
 struct WalkStep {
