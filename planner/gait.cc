@@ -10,19 +10,35 @@
 
 #include "naobox/planner/timing.h"
 #include "naobox/robots/kinematics.h"
+#include "floor_motion.h"
 
 namespace naobox::planner {
+
+namespace {
+
+// The cart-table model sampled every dt_s: x' = A x + B u, ZMP p = C x, for
+// x = (position, velocity, acceleration) and u the jerk.
+struct CartTableModel {
+  Eigen::Matrix3d A;
+  Eigen::Vector3d B;
+  Eigen::RowVector3d C;
+};
+CartTableModel CartTable(double dt, double com_height_m) {
+  constexpr double kGravity = 9.81;
+  CartTableModel m;
+  m.A << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
+  m.B = Eigen::Vector3d(dt * dt * dt / 6, dt * dt / 2, dt);
+  m.C = Eigen::RowVector3d(1, 0, -com_height_m / kGravity);
+  return m;
+}
+
+}  // namespace
 
 PreviewGains ComputePreviewGains(double dt_s, double com_height_m, double preview_s, double Q, double R) {
   if (!(dt_s > 0.0 && com_height_m > 0.0 && preview_s >= dt_s)) {
     throw std::invalid_argument("ComputePreviewGains: dt, CoM height and preview must be > 0");
   }
-  constexpr double kGravity = 9.81;
-  const double dt = dt_s;
-  Eigen::Matrix3d A;
-  A << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
-  const Eigen::Vector3d B(dt * dt * dt / 6, dt * dt / 2, dt);
-  const Eigen::RowVector3d C(1, 0, -com_height_m / kGravity);
+  const auto [A, B, C] = CartTable(dt_s, com_height_m);
   // The system augmented with the ZMP error's sum (integral action).
   Eigen::Matrix4d At = Eigen::Matrix4d::Zero();
   At(0, 0) = 1;
@@ -64,12 +80,7 @@ PreviewGains ComputePreviewGains(double dt_s, double com_height_m, double previe
 
 PreviewResult PreviewCom(const PreviewGains& g, const std::vector<Eigen::Vector2d>& zmp_ref,
                          const Eigen::Vector2d& c0) {
-  constexpr double kGravity = 9.81;
-  const double dt = g.dt_s;
-  Eigen::Matrix3d A;
-  A << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
-  const Eigen::Vector3d B(dt * dt * dt / 6, dt * dt / 2, dt);
-  const Eigen::RowVector3d C(1, 0, -g.com_height_m / kGravity);
+  const auto [A, B, C] = CartTable(g.dt_s, g.com_height_m);
   PreviewResult out;
   if (zmp_ref.empty()) return out;
   const auto ref = [&](size_t k, int axis) { return zmp_ref[std::min(k, zmp_ref.size() - 1)][axis]; };
@@ -97,22 +108,10 @@ namespace {
 
 size_t At(int link) { return static_cast<size_t>(link); }
 
-Eigen::Matrix3d Yaw(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-
-double YawBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const Eigen::Matrix3d r = b * a.transpose();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
-double Smooth(double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(s, 0.0, 1.0)); }
-
-// Where the ZMP sits on a standing sole: its centre along the sole, `inward`
-// inside the sole frame's line.
-Eigen::Vector2d ZmpOnSole(const robots::RobotModel& model, Side side, const Eigen::Isometry3d& X_WS, double inward) {
-  const SoleFootprint f = FootprintOf(model, side);
-  const double y = side == Side::kLeft ? -inward : inward;
-  return (X_WS * Eigen::Vector3d(0.5 * (f.back_m + f.front_m), y, 0.0)).head<2>();
-}
+using internal::OverFoot;
+using internal::Smooth;
+using internal::Yaw;
+using internal::YawBetween;
 
 // One tick's plan: which sole is planted for the IK, where the other goes,
 // and whether it is in the air.
@@ -169,7 +168,7 @@ GaitPlan PlanGait(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   for (size_t k = 0; k < footsteps.size(); ++k) {
     const WalkStep& step = footsteps[k];
     const Side stance = Other(step.foot);
-    const Eigen::Vector2d on_stance = ZmpOnSole(model, stance, sole[index(stance)], def.zmp_inward_m);
+    const Eigen::Vector2d on_stance = OverFoot(model, stance, sole[index(stance)], def.zmp_inward_m);
     push_shift(ticks(k == 0 ? def.start_s : def.double_support_s), stance, zmp, on_stance);
     zmp = on_stance;
     // The swing: from where the foot is to its goal, lifted, turning.
@@ -193,7 +192,7 @@ GaitPlan PlanGait(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
     plan.landed_s.push_back(static_cast<double>(timeline.size() - 1) * dt);
   }
   const Side last_stance = footsteps.empty() ? Side::kLeft : Other(footsteps.back().foot);
-  const Eigen::Vector2d between = 0.5 * (ZmpOnSole(model, Side::kLeft, sole[0], 0.0) + ZmpOnSole(model, Side::kRight, sole[1], 0.0));
+  const Eigen::Vector2d between = 0.5 * (OverFoot(model, Side::kLeft, sole[0]) + OverFoot(model, Side::kRight, sole[1]));
   push_shift(ticks(def.end_s), last_stance, zmp, between);
   push_shift(ticks(def.settle_s), last_stance, between, between);
 

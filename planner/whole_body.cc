@@ -8,8 +8,25 @@
 #include <Eigen/Dense>
 
 #include "naobox/planner/timing.h"
+#include "floor_motion.h"
 
 namespace naobox::planner {
+
+Eigen::Vector2d internal::OverFoot(const robots::RobotModel& model, Side side, const Eigen::Isometry3d& X_WS,
+                                   double inward_m) {
+  const SoleFootprint f = FootprintOf(model, side);
+  const double y = side == Side::kLeft ? -inward_m : inward_m;
+  return (X_WS * Eigen::Vector3d(0.5 * (f.back_m + f.front_m), y, 0.0)).head<2>();
+}
+
+namespace {
+
+using internal::OverFoot;
+using internal::Smooth;
+using internal::Yaw;
+using internal::YawBetween;
+
+}  // namespace
 namespace {
 
 size_t At(int i) { return static_cast<size_t>(i); }
@@ -26,8 +43,6 @@ Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_goal, const Eigen::Matrix
   return aa.axis() * aa.angle();
 }
 
-// Smooth 0 -> 1 with zero end speeds (cosine), for quasi-static CoM moves.
-double Smooth(double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(s, 0.0, 1.0)); }
 
 // The legs' independent unknowns: each leg dof, with a mimic joint folded
 // into its master.
@@ -395,13 +410,6 @@ class MotionBuilder {
   Eigen::VectorXd blend_from_, blend_to_;
 };
 
-// The floor point midway along a sole, on the sole frame's line (inside of
-// the box centre): the Nao's hip roll range carries the CoM no further out.
-Eigen::Vector2d OverFoot(const robots::RobotModel& model, Side side, const Eigen::Isometry3d& X_WS) {
-  const SoleFootprint f = FootprintOf(model, side);
-  return (X_WS * Eigen::Vector3d(0.5 * (f.back_m + f.front_m), 0.0, 0.0)).head<2>();
-}
-
 // The torso's forward direction on the floor; zero when the torso points
 // (nearly) straight up or down, as after a fall.
 Eigen::Vector3d FloorForward(const Eigen::Isometry3d& X_WB) {
@@ -457,9 +465,7 @@ StepPlan PlanStep(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   plan.X_WStepped = X_WLanded;
 
   const Eigen::Vector2d com0 = start.com0;
-  // Towards the other foot, on the floor: the stance sole's -y for the left.
-  const Eigen::Vector2d inward = (X_WStance.linear().col(1) * (stance == Side::kLeft ? -1.0 : 1.0)).head<2>();
-  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance) + def.com_inward_m * inward;
+  const Eigen::Vector2d over_stance = OverFoot(model, stance, X_WStance, def.com_inward_m);
   const Eigen::Vector2d over_landed = OverFoot(model, def.stepping, X_WLanded);
   const Eigen::Vector2d com_end = over_stance + def.transfer_fraction * (over_landed - over_stance);
   const Eigen::Matrix3d R_torso = X_WB.linear();
@@ -544,14 +550,6 @@ std::vector<Footstep> PlanFootsteps(double left_m, double right_m, double move_m
 }
 
 namespace {
-
-// The angle about the vertical from a's heading to b's (rad, in (-pi, pi]).
-double YawBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const Eigen::Matrix3d r = b * a.transpose();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
-Eigen::Matrix3d Yaw(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
 // Measured (tests/scenarios/move_action_test.cc): 2 cm lets a foot step 3 cm out.
 constexpr double kSidewaysComInward_m = 0.02;
