@@ -10,7 +10,7 @@ add_library(naobox::tinyxml UNKNOWN IMPORTED)
 set_target_properties(naobox::tinyxml PROPERTIES IMPORTED_LOCATION ${TINYXML_LIBRARY})
 
 naobox_module(robots
-  SOURCES robot_model.cc urdf_xml.cc kinematics.cc poses.cc summary.cc rigid_bodies.cc trajectory.cc
+  SOURCES robot_model.cc urdf_xml.cc kinematics.cc dynamics.cc poses.cc summary.cc rigid_bodies.cc trajectory.cc
   PUBLIC_DEPS Eigen3::Eigen naobox::input
   PRIVATE_DEPS urdfdom::urdfdom_model EXPAT::EXPAT naobox::tinyxml)
 target_include_directories(naobox_robots SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
