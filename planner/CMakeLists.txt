@@ -4,6 +4,6 @@
 # Bullet stays out of the public headers.
 naobox_module(planner
   SOURCES ik.cc collision.cc primitive_distance.cc potential_field.cc feature_waypoints.cc timing.cc punch.cc names.cc swing.cc
-          whole_body.cc gait.cc momentum_bound.cc rrt_connect.cc
+          whole_body.cc gait.cc momentum_bound.cc rrt_connect.cc time_optimal.cc
   PUBLIC_DEPS naobox::robots
   PRIVATE_DEPS naobox::bullet_shapes)

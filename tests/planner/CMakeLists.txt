@@ -2,7 +2,7 @@
 naobox_test(planner_test
   SOURCES ik_test.cc collision_test.cc potential_field_test.cc feature_waypoints_test.cc
           timing_test.cc punch_test.cc whole_body_test.cc gait_test.cc momentum_bound_test.cc swing_test.cc
-          repertoire_test.cc
+          repertoire_test.cc time_optimal_test.cc
   LIBS naobox::planner)
 
 # The four Table I motions executed in the arena, against stored expectations.
