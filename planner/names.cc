@@ -45,8 +45,8 @@ constexpr std::array<std::pair<std::string_view, PunchKind>, 4> kKinds{
      {"cross", PunchKind::kCross},
      {"hook", PunchKind::kHook},
      {"uppercut", PunchKind::kUppercut}}};
-constexpr std::array<std::pair<std::string_view, Timing>, 2> kTimings{
-    {{"none", Timing::kNone}, {"bezier", Timing::kBezier}}};
+constexpr std::array<std::pair<std::string_view, Timing>, 3> kTimings{
+    {{"none", Timing::kNone}, {"bezier", Timing::kBezier}, {"topp", Timing::kTimeOptimal}}};
 constexpr std::array<std::pair<std::string_view, CurveType>, 2> kCurves{
     {{"A", CurveType::kA}, {"B", CurveType::kB}}};
 constexpr std::array<std::pair<std::string_view, PlanStatus>, 6> kStatuses{

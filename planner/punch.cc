@@ -1,4 +1,5 @@
 #include "naobox/planner/punch.h"
+#include "naobox/planner/time_optimal.h"
 
 #include "dof_vectors.h"
 #include "ik_step.h"
@@ -238,6 +239,11 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
     return invalid("speed_limit_rad_s must be empty or hold one positive limit per dof (" +
                    std::to_string(attacker.num_dofs()) + ")");
   }
+  if (request.torque_limit_n_m.size() != 0 &&
+      (request.torque_limit_n_m.size() != attacker.num_dofs() || !(request.torque_limit_n_m.array() > 0.0).all())) {
+    return invalid("torque_limit_n_m must be empty or hold one positive limit per dof (" +
+                   std::to_string(attacker.num_dofs()) + ")");
+  }
   const robots::Limb& limb = attacker.limb(request.limb);
   if (limb.dofs.empty() || limb.tip_link < 0) {
     return invalid("limb " + std::string(limb.name) + " has no dofs or no striking frame");
@@ -412,13 +418,13 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
   plan.feature_indices = ExtractFeatureWaypoints(plan.raw_waypoints, checker);
   for (int i : plan.feature_indices) plan.feature_waypoints.push_back(plan.raw_waypoints[static_cast<size_t>(i)]);
 
-  // Hit through the target (Bezier timing only): the striking segment is
+  // Hit through the target (not for raw timing): the striking segment is
   // extended in joint space past the contact waypoint by the joint change
   // that moves the fist follow_through_m at the segment's mean rate, which
   // carries the fist on along its direction of motion at contact. (IK steps
   // along the attack direction were tried: at full reach they turn sideways
   // and the fist missed the head.)
-  if (request.timing == Timing::kBezier && request.follow_through_m > 0.0 &&
+  if (request.timing != Timing::kNone && request.follow_through_m > 0.0 &&
       plan.feature_waypoints.size() >= 2) {
     const Eigen::VectorXd& last = plan.feature_waypoints.back();
     const Eigen::VectorXd& before = plan.feature_waypoints[plan.feature_waypoints.size() - 2];
@@ -463,7 +469,23 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
       }
     }
     for (auto& w : waypoints) w = Select(w, limb.dofs);
-    plan.trajectory.samples = BezierSamples(waypoints, curves, timing);
+    if (request.timing == Timing::kTimeOptimal) {
+      TimeOptimalDef topp;
+      topp.tick_s = request.tick_s;
+      topp.speed_limit_rad_s = timing.joint_max_step_rad / request.tick_s;
+      Eigen::VectorXd speed_per_dof = Eigen::VectorXd::Zero(attacker.num_dofs());
+      for (size_t k = 0; k < limb.dofs.size(); ++k) speed_per_dof[limb.dofs[k]] = topp.speed_limit_rad_s[static_cast<Eigen::Index>(k)];
+      topp.torque_limit_n_m = AvailableTorque(attacker, request.limb, request.torque_limit_n_m, speed_per_dof);
+      TimeOptimalTiming timed = TimeOptimalSamples(attacker, X_WB, q_start, request.limb, waypoints, topp);
+      if (!timed.ok) {
+        plan.status = PlanStatus::kInvalidRequest;
+        plan.message = timed.message;
+        return plan;
+      }
+      plan.trajectory.samples = std::move(timed.samples);
+    } else {
+      plan.trajectory.samples = BezierSamples(waypoints, curves, timing);
+    }
   }
   // The retract goes back the way the strike came, through its feature
   // waypoints in reverse: each of those moves was checked clear of the

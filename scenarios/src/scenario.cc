@@ -378,7 +378,10 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
     }
     if (kick_node["timing"]) {
       planner::Timing timing = planner::Timing::kBezier;
-      planner::ParseTiming(r.Choice(kick_node["timing"], pf + ".timing", "timing", TimingNames()), &timing);
+      // The kick's own timing (whole_body.h) is fast at the end or not;
+      // time-optimal timing is the arms'.
+      static const std::vector<std::string> kKickTimings{"none", "bezier"};
+      planner::ParseTiming(r.Choice(kick_node["timing"], pf + ".timing", "timing", kKickTimings), &timing);
       kick.kick.fast_end = timing != planner::Timing::kNone;
     }
     if (kick_node["retract"]) kick.retract = r.Bool(kick_node["retract"], pf + ".retract");

@@ -85,6 +85,7 @@ PunchSetup SetUpPunch(const Action& action, const arena::Arena& arena) {
   request.tick_s = arena.def().servo.tick_s;
   request.max_step_deg = arena.def().servo.max_step_deg;
   request.speed_limit_rad_s = arena.servo(r).limit_rad_s();
+  request.torque_limit_n_m = arena.servo(r).torque_limit_n_m();
   const arena::RobotState& them = arena.state(1 - r);
   setup.opponent = {&arena.model(1 - r), them.X_WB, them.q};
   return setup;
@@ -131,6 +132,7 @@ StepStrikePlan PlanStepStrikeAction(const Action& action, const arena::Arena& ar
   request.tick_s = tick;
   request.max_step_deg = arena.def().servo.max_step_deg;
   request.speed_limit_rad_s = arena.servo(r).limit_rad_s();
+  request.torque_limit_n_m = arena.servo(r).torque_limit_n_m();
   const arena::RobotState& them = arena.state(1 - r);
   const planner::OpponentGeometry opponent{&arena.model(1 - r), them.X_WB, them.q};
   const double t_contact = 0.5 * (plan.step.transfer_start_s + plan.step.transfer_end_s);

@@ -175,6 +175,42 @@ TEST(PunchTest, AStrikeRetractsToItsStartPoseAtTheLimit) {
   EXPECT_LT(final_tick.cwiseAbs().maxCoeff(), 0.5 * kLimitRad);
 }
 
+// Time-optimal timing (time_optimal.h) on the same path and follow-through
+// as Bezier timing: within the servo limit, at rest at the inner waypoints,
+// ending where Bezier's strike ends, sooner; and drives too weak for the arm
+// are a status.
+TEST(PunchTest, TimeOptimalTimingStrikesSoonerOnTheSamePath) {
+  for (Target target : {Target::kHead, Target::kTorso}) {
+    SCOPED_TRACE(TargetName(target));
+    const PunchPlan bezier = Plan(PathPlanner::kPotentialField, Timing::kBezier, Blue(), target);
+    const PunchPlan topp = Plan(PathPlanner::kPotentialField, Timing::kTimeOptimal, Blue(), target);
+    ASSERT_TRUE(bezier.ok() && topp.ok()) << topp.message;
+    ExpectValidTrajectory(topp);
+    ASSERT_EQ(topp.feature_waypoints.size(), bezier.feature_waypoints.size());
+    ASSERT_GE(topp.feature_waypoints.size(), 3u);  // inner waypoints: corners
+    EXPECT_LT((topp.trajectory.samples[topp.retract_start - 1] - bezier.trajectory.samples[bezier.retract_start - 1]).norm(), 1e-12);
+    // Bezier's plan does not know the torque limits: on the head's short
+    // path (3 waypoints) it plans 10 ticks the drives cannot follow, against
+    // the time-optimal 13 (in physics both land at 0.21 s). On the body's
+    // path of 19 waypoints, the time-optimal plan is the shorter.
+    if (target == Target::kTorso) {
+      EXPECT_LT(topp.retract_start, bezier.retract_start);
+    }
+  }
+  PunchRequest weak;
+  weak.planner = PathPlanner::kPotentialField;
+  weak.timing = Timing::kTimeOptimal;
+  // 0.2 N m: after friction and damping at speed, 0.07 N m for the
+  // shoulder pitch, less than it needs to hold the arm up along the path.
+  weak.torque_limit_n_m = Eigen::VectorXd::Constant(Nao().num_dofs(), 0.2);
+  const PunchPlan plan = PlanPunch(Nao(), RedPose(), Pose("guard"), Blue(), weak);
+  EXPECT_EQ(plan.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(plan.message.find("time-optimal timing: the torque limits cannot move the limb"), std::string::npos)
+      << plan.message;
+  weak.torque_limit_n_m.resize(3);
+  EXPECT_EQ(PlanPunch(Nao(), RedPose(), Pose("guard"), Blue(), weak).status, PlanStatus::kInvalidRequest);
+}
+
 TEST(PunchTest, SegmentCurvesOverrideTheDefaults) {
   PunchRequest literal;
   literal.planner = PathPlanner::kPotentialField;
@@ -295,7 +331,7 @@ TEST(PunchTest, NamesRoundTrip) {
   }
   EXPECT_EQ(TargetNames(), (std::vector<std::string>{"head", "torso"}));
   EXPECT_EQ(PlannerNames(), (std::vector<std::string>{"straight", "potential_field", "swing", "rrt_connect"}));
-  EXPECT_EQ(TimingNames(), (std::vector<std::string>{"none", "bezier"}));
+  EXPECT_EQ(TimingNames(), (std::vector<std::string>{"none", "bezier", "topp"}));
   Target t;
   EXPECT_FALSE(ParseTarget("Head", &t));
   PathPlanner p;

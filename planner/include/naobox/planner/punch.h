@@ -45,6 +45,10 @@ enum class PunchKind { kJab, kCross, kHook, kUppercut };
 enum class Timing {
   kNone,    // one raw waypoint per servo tick (the report's unaccelerated punches)
   kBezier,  // feature waypoints joined by Bezier time-scaling curves
+  // The feature waypoints timed as fast as every joint's speed and torque
+  // limits allow (TOPP-RA, time_optimal.h): at rest at the inner waypoints,
+  // the strike arriving at the fastest feasible speed.
+  kTimeOptimal,
 };
 
 struct PunchRequest {
@@ -96,7 +100,7 @@ struct PunchRequest {
   std::vector<CurveType> segment_curves;
   double bezier_duration_scale = 1.0;  // see TimingDef
 
-  // Hit through the target (Bezier timing): the striking segment ends this
+  // Hit through the target (Bezier and time-optimal timing): the striking segment ends this
   // far past the first-contact waypoint, continued by IK steps along the
   // attack direction, so that the servos still drive the fist when it
   // arrives instead of settling onto the contact point (m; 0 stops at first
@@ -119,6 +123,9 @@ struct PunchRequest {
   // Per model dof (rad/s), overriding max_step_deg / tick_s: each joint's
   // own speed limit (the servo's). Empty: max_step_deg per tick everywhere.
   Eigen::VectorXd speed_limit_rad_s;
+  // Per model dof (N m): each drive's motor torque limit (the servo's),
+  // for time-optimal timing. Empty: the URDF efforts.
+  Eigen::VectorXd torque_limit_n_m;
 };
 
 // The defender, held in place while the punch is planned.
@@ -226,7 +233,7 @@ std::string_view TimingName(Timing timing);
 std::string_view PunchKindName(PunchKind kind);
 bool ParseTarget(std::string_view name, Target* target);          // "head", "torso"
 bool ParsePlanner(std::string_view name, PathPlanner* planner);   // "straight", "potential_field", "swing", "rrt_connect"
-bool ParseTiming(std::string_view name, Timing* timing);          // "none", "bezier"
+bool ParseTiming(std::string_view name, Timing* timing);          // "none", "bezier", "topp"
 bool ParsePunchKind(std::string_view name, PunchKind* kind);      // "jab", "cross", "hook", "uppercut"
 bool ParseCurveType(std::string_view name, CurveType* type);      // "A", "B"
 const std::vector<std::string>& TargetNames();
