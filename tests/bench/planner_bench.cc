@@ -9,6 +9,7 @@
 #include "naobox/planner/gait.h"
 #include "naobox/planner/ik.h"
 #include "naobox/planner/punch.h"
+#include "naobox/planner/time_optimal.h"
 #include "naobox/planner/whole_body.h"
 
 namespace {
@@ -99,6 +100,32 @@ BENCHMARK(BM_PlanStraight)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanStraightBezier)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanPotentialField)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanBezierPotentialField)->Unit(benchmark::kMillisecond);
+// The same path timed time-optimally (its cost less Bezier's is the TOPP-RA).
+void BM_PlanToppPotentialField(benchmark::State& s) { Plan(s, PathPlanner::kPotentialField, Timing::kTimeOptimal); }
+BENCHMARK(BM_PlanToppPotentialField)->Unit(benchmark::kMillisecond);
+
+// TOPP-RA alone on a 2-segment arm path (100 gridpoints each): the limb's
+// inverse dynamics three times per gridpoint, two small linear programmes.
+void BM_TimeOptimalTiming(benchmark::State& state) {
+  const Eigen::VectorXd q = Pose("guard");
+  const robots::Limb& arm = Nao().limb(robots::LimbId::kRArm);
+  Eigen::VectorXd a(static_cast<Eigen::Index>(arm.dofs.size()));
+  for (size_t k = 0; k < arm.dofs.size(); ++k) a[static_cast<Eigen::Index>(k)] = q[arm.dofs[k]];
+  Eigen::VectorXd mid = a, b = a;
+  mid[0] -= 0.3;
+  b[0] -= 0.5;
+  b[3] += 0.6;
+  planner::TimeOptimalDef def;
+  const Eigen::VectorXd speed = robots::JointSpeedLimits(Nao(), 8.0, true);
+  def.speed_limit_rad_s = Eigen::VectorXd::Constant(a.size(), 8.0);
+  def.torque_limit_n_m = planner::AvailableTorque(Nao(), robots::LimbId::kRArm, {}, speed);
+  for (auto _ : state) {
+    const planner::TimeOptimalTiming t =
+        planner::TimeOptimalSamples(Nao(), planner::testing::RedPose(), q, robots::LimbId::kRArm, {a, mid, b}, def);
+    benchmark::DoNotOptimize(t.samples.data());
+  }
+}
+BENCHMARK(BM_TimeOptimalTiming)->Unit(benchmark::kMicrosecond);
 
 void BM_WholeBodyIkShift(benchmark::State& state) {
   // One leg-IK solve: the CoM 2 cm towards the left sole, both soles planted.
