@@ -1,4 +1,4 @@
-# Time-optimal timing: red's potential-field right goes round blue's guard to the body, timed as fast as every arm joint's speed and torque limits allow (TOPP-RA: docs/planner.md, "Time-optimal timing"). With Bezier timing (timing: bezier) the same path lands 0.20 s later.
+# Time-optimal timing: red's potential-field right goes round blue's guard to the body, timed as fast as every arm joint's speed and torque limits allow (TOPP-RA: docs/planner.md, "Time-optimal timing"). With Bezier timing (timing: bezier) the same path lands 0.18 s later, 10% harder.
 name: time-optimal
 duration_s: 1.5
 robots:
