@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -152,6 +153,12 @@ ArcPath KindArc(PunchKind kind, const Eigen::Vector3d& p, const Eigen::Vector3d&
 // An arc's step: towards the path's point one step on, at most this many
 // steps long when the fist lags behind it (IK near a limit).
 constexpr double kArcMaxStepRatio = 3.0;
+// An adaptive IK step is stable when the striking point lands within this
+// fraction of the step of where it was sent (the linearisation holds), and
+// no joint moves more than this in it (the raw path stays fine in joint space).
+constexpr double kAdaptiveStepTolerance = 0.1;
+constexpr double kAdaptiveJointStep_rad = 0.1;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -238,6 +245,9 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
       (request.speed_limit_rad_s.size() != attacker.num_dofs() || !(request.speed_limit_rad_s.array() > 0.0).all())) {
     return invalid("speed_limit_rad_s must be empty or hold one positive limit per dof (" +
                    std::to_string(attacker.num_dofs()) + ")");
+  }
+  if (!(request.adaptive_step_max_m >= 0.0 && request.adaptive_step_max_m <= 0.05)) {
+    return invalid("adaptive_step_max_m must lie in [0, 0.05] m (0: the fixed step)");
   }
   if (request.torque_limit_n_m.size() != 0 &&
       (request.torque_limit_n_m.size() != attacker.num_dofs() || !(request.torque_limit_n_m.array() > 0.0).all())) {
@@ -339,6 +349,10 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
   }
   int stalled = 0;
   bool done = false;
+  // Adaptive steps (straight and potential-field paths, not the arcs, whose
+  // parameter advances by the fixed step): the last accepted step length.
+  const bool adaptive = request.adaptive_step_max_m > request.step_m && !arc;
+  double adaptive_step = request.adaptive_step_max_m;
   for (int it = 0; !done; ++it) {
     if (contact.obstacle >= 0 && plan.blocking_link < 0) {
       plan.blocking_link = contact.obstacle;
@@ -360,6 +374,14 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
     }
     const Eigen::Vector3d diff = plan.target_point_W - p;
     const double distance = diff.norm();
+    // The step length: the report's fixed step, or (adaptive) the largest
+    // that the clearance to the defender allows and the IK follows.
+    double step = request.step_m;
+    if (adaptive) {
+      const std::vector<LinkContact> near = scene.Contacts(request.adaptive_step_max_m + kTouchDistance_m);
+      const double clearance = near.empty() ? kInfinity : near.front().distance_m - kTouchDistance_m;
+      step = std::clamp(std::min(2.0 * adaptive_step, clearance), request.step_m, request.adaptive_step_max_m);
+    }
     Eigen::Vector3d dp_W;
     if (arc) {
       arc_s += request.step_m;
@@ -367,7 +389,7 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
       const double max_step = kArcMaxStepRatio * request.step_m;
       if (dp_W.norm() > max_step) dp_W *= max_step / dp_W.norm();
     } else if (request.planner == PathPlanner::kStraight) {
-      dp_W = diff / distance * request.step_m;  // eqs. 4-10
+      dp_W = diff / distance * step;  // eqs. 4-10
     } else {
       const Eigen::Vector3d& a = plan.attack_direction_W;
       SlicePlane slice = axes;
@@ -380,16 +402,43 @@ PunchPlan PlanOrCheck(const robots::RobotModel& attacker, const Eigen::Isometry3
                                                request.step_m);
       // The depth step of eq. 9 plus the lateral step of eqs. 12-13.
       dp_W = (a * (a.dot(diff) / distance) + slice.e1_W * f.direction.x() +
-              slice.e2_W * f.direction.y()) * request.step_m;
+              slice.e2_W * f.direction.y()) * step;
     }
-    internal::IkStepInPlace(attacker, kin, request.limb, dp_W, request.ik, &q);
-    if (limb_moves_alone) {
-      robots::ForwardKinematicsOfLinks(attacker, q, limb.links, &kin);
+    auto ik_step = [&](const Eigen::Vector3d& dp, Eigen::VectorXd* q_io, robots::Kinematics* kin_io) {
+      internal::IkStepInPlace(attacker, *kin_io, request.limb, dp, request.ik, q_io);
+      if (limb_moves_alone) {
+        robots::ForwardKinematicsOfLinks(attacker, *q_io, limb.links, kin_io);
+      } else {
+        robots::ForwardKinematics(attacker, X_WB, *q_io, kin_io);
+      }
+    };
+    if (adaptive) {
+      // The report's suggestion (section V): try a large step and halve it
+      // until the inverse Jacobian is stable there, i.e. the step lands the
+      // striking point within kAdaptiveStepTolerance of where it was sent
+      // and moves no joint more than kAdaptiveJointStep_rad.
+      for (;;) {
+        Eigen::VectorXd q_try = q;
+        robots::Kinematics kin_try = kin;
+        ik_step(dp_W, &q_try, &kin_try);
+        const Eigen::Vector3d moved = StrikingPoint(attacker, kin_try, request.limb) - p;
+        const bool stable = (moved - dp_W).norm() <= kAdaptiveStepTolerance * dp_W.norm() &&
+                            (q_try - q).cwiseAbs().maxCoeff() <= kAdaptiveJointStep_rad;
+        if (stable || step <= request.step_m) {
+          q = std::move(q_try);
+          kin = std::move(kin_try);
+          break;
+        }
+        const double shorter = std::max(request.step_m, 0.5 * step);
+        dp_W *= shorter / step;
+        step = shorter;
+      }
+      adaptive_step = step;
     } else {
-      robots::ForwardKinematics(attacker, X_WB, q, &kin);
+      ik_step(dp_W, &q, &kin);
     }
     const Eigen::Vector3d p_next = StrikingPoint(attacker, kin, request.limb);
-    stalled = (p_next - p).norm() < kStuckFraction * request.step_m ? stalled + 1 : 0;
+    stalled = (p_next - p).norm() < kStuckFraction * step ? stalled + 1 : 0;
     p = p_next;
     plan.raw_waypoints.push_back(q);
     plan.iterations = it + 1;

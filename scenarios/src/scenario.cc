@@ -300,6 +300,14 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
                ": a hook or an uppercut is an arc of its own");
   }
   if (node["timing"]) planner::ParseTiming(r.Choice(node["timing"], field + ".timing", "timing", TimingNames()), &request->timing);
+  if (node["adaptive_step_m"]) {
+    request->adaptive_step_max_m = r.Number(node["adaptive_step_m"], field + ".adaptive_step_m", 0.0, 0.05, "m");
+    if (arc || request->planner == planner::PathPlanner::kSwing || request->planner == planner::PathPlanner::kRrtConnect) {
+      r.Fail(node["adaptive_step_m"], field + ".adaptive_step_m",
+             "adapts the IK steps of the straight and potential-field paths only (not a hook, an uppercut, "
+             "swing or rrt_connect)");
+    }
+  }
   if (node["timing"] && request->planner == planner::PathPlanner::kSwing) {
     r.Fail(node["timing"], field + ".timing",
            "is not used by planner swing, which moves every joint at its speed limit: leave timing out");
@@ -350,12 +358,13 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
   } else if (const YAML::Node p = an["punch"]) {
     a->kind = Action::Kind::kPunch;
     const std::string pf = field + ".punch";
-    r.RequireMap(p, pf, {"limb", "target", "kind", "arc_angle_deg", "planner", "timing", "retract"});
+    r.RequireMap(p, pf, {"limb", "target", "kind", "arc_angle_deg", "planner", "timing", "adaptive_step_m", "retract"});
     ReadPunchRequest(r, p, pf, &a->punch.request);
   } else if (const YAML::Node ss_node = an["step_strike"]) {
     a->kind = Action::Kind::kStepStrike;
     const std::string pf = field + ".step_strike";
-    r.RequireMap(ss_node, pf, {"limb", "target", "kind", "arc_angle_deg", "step_m", "lead", "planner", "timing", "retract"});
+    r.RequireMap(ss_node, pf, {"limb", "target", "kind", "arc_angle_deg", "step_m", "lead", "planner", "timing",
+                               "adaptive_step_m", "retract"});
     StepStrikeAction& ss = a->step_strike;
     ReadPunchRequest(r, ss_node, pf, &ss.punch);
     if (ss_node["step_m"]) ss.step.step_m = r.Number(ss_node["step_m"], pf + ".step_m", 0.0, 0.1, "m");

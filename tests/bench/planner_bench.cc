@@ -78,10 +78,11 @@ void BM_DistanceQuery(benchmark::State& s) { CollisionQuery(s, 1.0); }
 BENCHMARK(BM_ContactQuery);
 BENCHMARK(BM_DistanceQuery);
 
-void Plan(benchmark::State& state, PathPlanner path, Timing timing) {
+void Plan(benchmark::State& state, PathPlanner path, Timing timing, double adaptive_step_max_m = 0.0) {
   planner::PunchRequest request;
   request.planner = path;
   request.timing = timing;
+  request.adaptive_step_max_m = adaptive_step_max_m;
   const planner::OpponentGeometry blue = planner::testing::Blue();
   const Eigen::VectorXd q = Pose("guard");
   size_t raw = 0;
@@ -100,6 +101,13 @@ BENCHMARK(BM_PlanStraight)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanStraightBezier)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanPotentialField)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanBezierPotentialField)->Unit(benchmark::kMillisecond);
+// The report's adaptive IK step (up to 4 mm) on the Bezier rows.
+void BM_PlanStraightBezierAdaptive(benchmark::State& s) { Plan(s, PathPlanner::kStraight, Timing::kBezier, 0.004); }
+void BM_PlanBezierPotentialFieldAdaptive(benchmark::State& s) {
+  Plan(s, PathPlanner::kPotentialField, Timing::kBezier, 0.004);
+}
+BENCHMARK(BM_PlanStraightBezierAdaptive)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanBezierPotentialFieldAdaptive)->Unit(benchmark::kMillisecond);
 // The same path timed time-optimally (its cost less Bezier's is the TOPP-RA).
 void BM_PlanToppPotentialField(benchmark::State& s) { Plan(s, PathPlanner::kPotentialField, Timing::kTimeOptimal); }
 BENCHMARK(BM_PlanToppPotentialField)->Unit(benchmark::kMillisecond);

@@ -211,6 +211,51 @@ TEST(PunchTest, TimeOptimalTimingStrikesSoonerOnTheSamePath) {
   EXPECT_EQ(PlanPunch(Nao(), RedPose(), Pose("guard"), Blue(), weak).status, PlanStatus::kInvalidRequest);
 }
 
+// The report's adaptive IK step (section V): the same plans in a quarter of
+// the iterations or fewer, the straight path within 2 mm of its line, and
+// the contact where the fixed step finds it, within 3 mm.
+TEST(PunchTest, AdaptiveStepsPlanTheSamePunchInFewerIterations) {
+  struct Case {
+    PathPlanner planner;
+    Target target;
+    const char* blue_pose;
+    double distance_m;
+  };
+  for (const Case& c : {Case{PathPlanner::kStraight, Target::kHead, "stand", 0.26},
+                        Case{PathPlanner::kStraight, Target::kHead, "guard", 0.275},
+                        Case{PathPlanner::kPotentialField, Target::kHead, "guard", 0.275},
+                        Case{PathPlanner::kPotentialField, Target::kTorso, "stand", 0.26}}) {
+    SCOPED_TRACE(std::string(PathPlannerName(c.planner)) + " at the " + std::string(TargetName(c.target)) +
+                 ", blue in " + c.blue_pose);
+    PunchRequest request;
+    request.planner = c.planner;
+    request.target = c.target;
+    const OpponentGeometry blue = Blue(c.blue_pose, c.distance_m);
+    const PunchPlan fixed = PlanPunch(Nao(), RedPose(), Pose("guard"), blue, request);
+    request.adaptive_step_max_m = 0.004;
+    const PunchPlan adaptive = PlanPunch(Nao(), RedPose(), Pose("guard"), blue, request);
+    ASSERT_TRUE(fixed.ok() && adaptive.ok()) << adaptive.message;
+    EXPECT_EQ(adaptive.status, fixed.status);
+    EXPECT_EQ(adaptive.blocking_link, fixed.blocking_link);
+    EXPECT_LE(4 * adaptive.iterations, fixed.iterations);
+    EXPECT_LT((adaptive.contact_point_W - fixed.contact_point_W).norm(), 0.003);
+    ExpectValidTrajectory(adaptive);
+    if (c.planner == PathPlanner::kStraight) {
+      robots::Kinematics kin;
+      robots::ForwardKinematics(Nao(), RedPose(), adaptive.raw_waypoints.front(), &kin);
+      const Eigen::Vector3d start = StrikingPoint(Nao(), kin, robots::LimbId::kRArm);
+      for (const auto& q : adaptive.raw_waypoints) {
+        robots::ForwardKinematics(Nao(), RedPose(), q, &kin);
+        const Eigen::Vector3d x = StrikingPoint(Nao(), kin, robots::LimbId::kRArm) - start;
+        EXPECT_LT((x - x.dot(adaptive.attack_direction_W) * adaptive.attack_direction_W).norm(), 0.002);
+      }
+    }
+  }
+  PunchRequest bad;
+  bad.adaptive_step_max_m = 0.06;
+  EXPECT_EQ(PlanPunch(Nao(), RedPose(), Pose("guard"), Blue(), bad).status, PlanStatus::kInvalidRequest);
+}
+
 TEST(PunchTest, SegmentCurvesOverrideTheDefaults) {
   PunchRequest literal;
   literal.planner = PathPlanner::kPotentialField;

@@ -67,6 +67,13 @@ struct PunchRequest {
 
   // Path (the report's values).
   double step_m = 0.0005;    // Cartesian step per iteration (the report's jacobianStepSize)
+  // The report's proposed improvement (section V): when above step_m, each
+  // iteration tries a step up to twice the last one (at most this long, m,
+  // and no longer than the clearance to the defender) and halves it, down to
+  // step_m, until the inverse Jacobian is stable there (the step lands the
+  // striking point within 10% of where it was sent and moves no joint more
+  // than 0.1 rad). Straight and potential-field paths; 0: the fixed step.
+  double adaptive_step_max_m = 0.0;
   int max_iterations = 5000; // the report's iteration cap
   IkOptions ik;
   PotentialFieldDef potential_field;
