@@ -56,5 +56,43 @@ TEST(SwingStrike, BothBlowsLandOnTheTorsoNearTheMomentumBound) {
   }
 }
 
+// scenarios/step_swing.yaml: the swing thrown during a 6 cm step from 0.30 m
+// against the stationary swing from the same start (1.46 times it) and the
+// best stationary swing at the body (0.28 m, over 0.26-0.30 m; 1.03 times
+// it): docs/results.md, "Step-and-strike with the swing".
+TEST(SwingStrike, AStepAddsToTheSwingFromTheSameStart) {
+  constexpr double kStepSwing_n_s = 0.585, kSameStartSwing_n_s = 0.401, kBestStationarySwing_n_s = 0.568;
+  Scenario step = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/step_swing.yaml");
+  Simulation step_sim(step);
+  ASSERT_TRUE(step_sim.RunToEnd().ok);
+  ASSERT_EQ(step_sim.strikes().size(), 1u);
+  const StrikeRecord& s = step_sim.strikes()[0];
+  ASSERT_TRUE(s.planned) << s.plan_status << ": " << s.note;
+  EXPECT_EQ(s.struck_link, "torso");
+  EXPECT_NEAR(s.impact_impulse_W.norm(), kStepSwing_n_s, kRegressionTolerance * kStepSwing_n_s);
+  EXPECT_FALSE(step_sim.arena().stats(0).fell);
+  EXPECT_LE(step_sim.arena().stats(0).max_speed_ratio, kServoLimitSlack);
+
+  // The same swing without the step, from the same start.
+  Scenario still = step;
+  Action& a = still.actions.at(0);
+  a.kind = Action::Kind::kPunch;
+  a.punch.request = a.step_strike.punch;
+  Simulation still_sim(still);
+  ASSERT_TRUE(still_sim.RunToEnd().ok);
+  const StrikeRecord& same_start = still_sim.strikes().at(0);
+  EXPECT_EQ(same_start.struck_link, "torso");
+  EXPECT_NEAR(same_start.impact_impulse_W.norm(), kSameStartSwing_n_s, kRegressionTolerance * kSameStartSwing_n_s);
+  EXPECT_GT(s.impact_impulse_W.norm(), 1.3 * same_start.impact_impulse_W.norm());
+
+  // From 0.28 m, the best stationary swing at the body.
+  still.distance_m = 0.28;
+  Simulation near_sim(still);
+  ASSERT_TRUE(near_sim.RunToEnd().ok);
+  const StrikeRecord& n = near_sim.strikes().at(0);
+  EXPECT_EQ(n.struck_link, "torso");
+  EXPECT_NEAR(n.impact_impulse_W.norm(), kBestStationarySwing_n_s, kRegressionTolerance * kBestStationarySwing_n_s);
+}
+
 }  // namespace
 }  // namespace naobox::scenarios
