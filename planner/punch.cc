@@ -1,5 +1,4 @@
 #include "naobox/planner/punch.h"
-#include "naobox/planner/time_optimal.h"
 
 #include "dof_vectors.h"
 #include "ik_step.h"
@@ -12,6 +11,7 @@
 
 #include "naobox/planner/collision.h"
 #include "naobox/planner/feature_waypoints.h"
+#include "naobox/planner/time_optimal.h"
 #include "naobox/robots/kinematics.h"
 
 namespace naobox::planner {
