@@ -88,51 +88,50 @@ Interval RangeOfU(const std::vector<HalfPlane>& constraints, double x) {
   return range;
 }
 
-// One segment's TOPP-RA: x at each of its gridpoints, from x = 0 at s = 0,
-// or nothing (with the gridpoint it failed at) when the limits cannot hold
-// the path.
-struct SegmentProfile {
-  std::vector<double> x, u;
-  int failed_at = -1;
-};
-
-SegmentProfile TimeSegment(const std::vector<PathDynamics>& grid, const Eigen::VectorXd& tau_max,
-                           bool end_at_rest) {
+// One segment's TOPP-RA, backward: the controllable set (the x from which
+// the segment's end can be reached within the limits, ending at most at
+// x_end_max) at each gridpoint; empty sets mean the limits cannot hold the
+// path there (`failed_at`, the gridpoint).
+std::vector<Interval> Controllable(const std::vector<PathDynamics>& grid, const Eigen::VectorXd& tau_max,
+                                   double x_end_max, int* failed_at) {
   const int n = static_cast<int>(grid.size()) - 1;
   const double ds = 1.0 / n;
   // A bound on |u| so that the last gridpoint's polygon, which no next set
   // bounds, is bounded (far beyond any acceleration the torques allow).
   constexpr double kUMax = 1e9;
-  SegmentProfile out;
   std::vector<Interval> controllable(static_cast<size_t>(n + 1));
-  {
-    std::vector<HalfPlane> h = Constraints(grid.back(), tau_max);
-    h.push_back({1.0, 0.0, kUMax});
-    h.push_back({-1.0, 0.0, kUMax});
-    if (end_at_rest) h.push_back({0.0, 1.0, 0.0});
-    controllable.back() = RangeOfX(h);
-    if (controllable.back().empty()) {
-      out.failed_at = n;
-      return out;
-    }
-  }
-  for (int i = n - 1; i >= 0; --i) {
+  *failed_at = -1;
+  std::vector<HalfPlane> h = Constraints(grid.back(), tau_max);
+  h.push_back({1.0, 0.0, kUMax});
+  h.push_back({-1.0, 0.0, kUMax});
+  if (x_end_max < kInf) h.push_back({0.0, 1.0, x_end_max});
+  controllable.back() = RangeOfX(h);
+  if (controllable.back().empty()) *failed_at = n;
+  for (int i = n - 1; i >= 0 && *failed_at < 0; --i) {
     const Interval& next = controllable[static_cast<size_t>(i + 1)];
-    std::vector<HalfPlane> h = Constraints(grid[static_cast<size_t>(i)], tau_max);
+    h = Constraints(grid[static_cast<size_t>(i)], tau_max);
     h.push_back({2.0 * ds, 1.0, next.hi});     // x + 2 ds u <= next.hi
     h.push_back({-2.0 * ds, -1.0, -next.lo});  // x + 2 ds u >= next.lo
     controllable[static_cast<size_t>(i)] = RangeOfX(h);
-    if (controllable[static_cast<size_t>(i)].empty()) {
-      out.failed_at = i;
-      return out;
-    }
+    if (controllable[static_cast<size_t>(i)].empty()) *failed_at = i;
   }
-  if (controllable.front().lo > 1e-12) {
-    out.failed_at = 0;  // the start at rest cannot reach the end
-    return out;
-  }
+  return controllable;
+}
+
+// ... and forward from x_start (inside the first controllable set): the
+// largest feasible u at each gridpoint.
+struct SegmentProfile {
+  std::vector<double> x, u;
+};
+
+SegmentProfile Forward(const std::vector<PathDynamics>& grid, const Eigen::VectorXd& tau_max,
+                       const std::vector<Interval>& controllable, double x_start) {
+  const int n = static_cast<int>(grid.size()) - 1;
+  const double ds = 1.0 / n;
+  SegmentProfile out;
   out.x.assign(static_cast<size_t>(n + 1), 0.0);
   out.u.assign(static_cast<size_t>(n + 1), 0.0);
+  out.x[0] = x_start;
   for (int i = 0; i < n; ++i) {
     const double x = out.x[static_cast<size_t>(i)];
     const Interval& next = controllable[static_cast<size_t>(i + 1)];
@@ -192,9 +191,12 @@ TimeOptimalTiming TimeOptimalSamples(const robots::RobotModel& model, const Eige
   robots::ForwardKinematics(model, X_WB, q, &kin);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
 
-  // Each segment's profile: s' and u at its gridpoints, and the times.
+  // Each segment: its line, its path dynamics at the gridpoints, then its
+  // profile (s' and u at the gridpoints) and the times.
   struct TimedSegment {
     Eigen::VectorXd a, dq;
+    std::vector<PathDynamics> dyn;
+    std::vector<Interval> controllable;
     std::vector<double> speed, u, t;  // per gridpoint; t from the segment's start
   };
   std::vector<TimedSegment> segments;
@@ -203,50 +205,95 @@ TimeOptimalTiming TimeOptimalSamples(const robots::RobotModel& model, const Eige
   for (size_t seg = 0; seg + 1 < waypoints.size(); ++seg) {
     const Eigen::VectorXd& a = waypoints[seg];
     const Eigen::VectorXd dq = waypoints[seg + 1] - a;
-    const bool last = seg + 2 == waypoints.size();
     if (dq.cwiseAbs().maxCoeff() < 1e-12) continue;  // a repeated waypoint: nothing to time
     double x_speed = kInf;
     for (Eigen::Index j = 0; j < n; ++j) {
       if (dq[j] != 0.0) x_speed = std::min(x_speed, std::pow(def.speed_limit_rad_s[j] / std::abs(dq[j]), 2));
     }
-    std::vector<PathDynamics> dyn(static_cast<size_t>(grid + 1));
+    TimedSegment timed{a, dq, std::vector<PathDynamics>(static_cast<size_t>(grid + 1)), {}, {}, {}, {0.0}};
     for (int i = 0; i <= grid; ++i) {
       const Eigen::VectorXd q_limb = a + dq * (static_cast<double>(i) / grid);
       for (Eigen::Index j = 0; j < n; ++j) q[limb.dofs[static_cast<size_t>(j)]] = q_limb[j];
       robots::ForwardKinematicsOfLinks(model, q, limb.links, &kin);
-      PathDynamics& d = dyn[static_cast<size_t>(i)];
+      PathDynamics& d = timed.dyn[static_cast<size_t>(i)];
       d.g = robots::LimbInverseDynamics(model, kin, limb, zero, zero);
       d.m = robots::LimbInverseDynamics(model, kin, limb, zero, dq) - d.g;
       d.c = robots::LimbInverseDynamics(model, kin, limb, dq, zero) - d.g;
       d.x_speed = x_speed;
     }
-    const SegmentProfile profile = TimeSegment(dyn, def.torque_limit_n_m, !last || def.end_at_rest);
-    if (profile.failed_at >= 0) {
+    segments.push_back(std::move(timed));
+  }
+  if (segments.empty()) return fail("the waypoints do not move");
+
+  // The corners. Segment k + 1 starts at the joint-space speed segment k
+  // ended with (s' scaled by |dq_k| / |dq_k+1|); the joint velocities then
+  // change direction at once, which the servo spreads over one tick. So the
+  // speed at a corner is at most what the drives can turn in one tick: with
+  // w the velocity jump per unit s'_k, M w s'_k / tick + g within the torque
+  // limits (quasi-static, M with the armature). Stopping at corners: 0.
+  const size_t num_segments = segments.size();
+  std::vector<double> corner_ratio(num_segments, 1.0), corner_x_max(num_segments, 0.0);
+  for (size_t k = 0; k + 1 < num_segments; ++k) {
+    const TimedSegment& before = segments[k];
+    const TimedSegment& after = segments[k + 1];
+    corner_ratio[k] = before.dq.norm() / after.dq.norm();
+    if (def.stop_at_corners) continue;
+    const Eigen::VectorXd jump = after.dq * corner_ratio[k] - before.dq;
+    const Eigen::VectorXd q_corner = before.a + before.dq;
+    for (Eigen::Index j = 0; j < n; ++j) q[limb.dofs[static_cast<size_t>(j)]] = q_corner[j];
+    robots::ForwardKinematicsOfLinks(model, q, limb.links, &kin);
+    const Eigen::VectorXd& g = before.dyn.back().g;
+    const Eigen::VectorXd M_jump = robots::LimbInverseDynamics(model, kin, limb, zero, jump) - g;
+    double speed = kInf;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double spare = def.torque_limit_n_m[j] - std::abs(g[j]);
+      if (M_jump[j] != 0.0) speed = std::min(speed, std::max(0.0, spare) * def.tick_s / std::abs(M_jump[j]));
+    }
+    corner_x_max[k] = speed * speed;
+  }
+  // Backward over the segments: each ends where the next can start from.
+  for (size_t k = num_segments; k-- > 0;) {
+    double x_end_max = def.end_at_rest ? 0.0 : kInf;
+    if (k + 1 < num_segments) {
+      const double ratio2 = corner_ratio[k] * corner_ratio[k];
+      x_end_max = std::min(corner_x_max[k], segments[k + 1].controllable.front().hi / ratio2);
+    }
+    int failed_at = -1;
+    segments[k].controllable = Controllable(segments[k].dyn, def.torque_limit_n_m, x_end_max, &failed_at);
+    if (failed_at >= 0) {
       std::ostringstream why;
-      why << "the torque limits cannot move the limb along segment " << seg + 1 << " of "
-          << waypoints.size() - 1 << " (at " << 100.0 * profile.failed_at / grid
+      why << "the torque limits cannot move the limb along segment " << k + 1 << " of " << num_segments
+          << " (at " << 100.0 * failed_at / grid
           << "% of it): holding it there against gravity needs more than the drives have";
       return fail(why.str());
     }
-    TimedSegment timed{a, dq, {}, profile.u, {0.0}};
+  }
+  if (segments.front().controllable.front().lo > 1e-12) return fail("the path cannot start from rest");
+  // Forward: each segment from the speed the last one ended with.
+  double x_start = 0.0;
+  for (size_t k = 0; k < num_segments; ++k) {
+    TimedSegment& seg = segments[k];
+    const Interval& first = seg.controllable.front();
+    const SegmentProfile profile =
+        Forward(seg.dyn, def.torque_limit_n_m, seg.controllable, std::clamp(x_start, first.lo, first.hi));
+    seg.u = profile.u;
     for (int i = 0; i <= grid; ++i) {
-      const size_t k = static_cast<size_t>(i);
-      timed.speed.push_back(std::sqrt(profile.x[k]));
+      const size_t g = static_cast<size_t>(i);
+      seg.speed.push_back(std::sqrt(profile.x[g]));
       if (i < grid) {
-        const Eigen::VectorXd tau = dyn[k].m * profile.u[k] + dyn[k].c * profile.x[k] + dyn[k].g;
+        const Eigen::VectorXd tau = seg.dyn[g].m * profile.u[g] + seg.dyn[g].c * profile.x[g] + seg.dyn[g].g;
         out.peak_torque_fraction = std::max(
             out.peak_torque_fraction, (tau.cwiseAbs().array() / def.torque_limit_n_m.array()).maxCoeff());
       }
       if (i > 0) {
-        const double v0 = timed.speed[k - 1], v1 = timed.speed[k];
-        if (!(v0 + v1 > 0.0)) return fail("the path stops inside segment " + std::to_string(seg + 1));
-        timed.t.push_back(timed.t.back() + 2.0 * ds / (v0 + v1));
+        const double v0 = seg.speed[g - 1], v1 = seg.speed[g];
+        if (!(v0 + v1 > 0.0)) return fail("the path stops inside segment " + std::to_string(k + 1));
+        seg.t.push_back(seg.t.back() + 2.0 * ds / (v0 + v1));
       }
     }
-    if (last) out.end_velocity_rad_s = dq * timed.speed.back();
-    segments.push_back(std::move(timed));
+    if (k + 1 < num_segments) x_start = profile.x.back() * corner_ratio[k] * corner_ratio[k];
+    if (k + 1 == num_segments) out.end_velocity_rad_s = seg.dq * seg.speed.back();
   }
-  if (segments.empty()) return fail("the waypoints do not move");
 
   // Samples at ticks: within a grid interval u is constant, so s = s_i +
   // s'_i tau + u tau^2 / 2.

@@ -1,4 +1,4 @@
-# Time-optimal timing: red's potential-field right goes round blue's guard to the body, timed as fast as every arm joint's speed and torque limits allow (TOPP-RA: docs/planner.md, "Time-optimal timing"). With Bezier timing (timing: bezier) the same path lands 0.18 s later, 10% harder.
+# Time-optimal timing: red's potential-field right goes round blue's guard to the body, timed as fast as every arm joint's speed and torque limits allow (TOPP-RA: docs/planner.md, "Time-optimal timing"). With Bezier timing (timing: bezier) the same path lands 0.35 s later (0.55 s against 0.20 s), and 8% softer.
 name: time-optimal
 duration_s: 1.5
 robots:

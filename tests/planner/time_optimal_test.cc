@@ -160,16 +160,33 @@ TEST(TimeOptimalTest, StrongerDrivesAreFasterUntilOnlyTheSpeedLimitsCount) {
   EXPECT_NEAR(previous, at_limit * 1.01, 0.002 * at_limit);
 }
 
-TEST(TimeOptimalTest, InnerWaypointsAreCornersTakenAtRest) {
+// Stopping at the corner, a path of two segments takes as long as the two
+// timed apart (the first ending at rest); turning it at the speed the
+// drives can turn in a tick, less, and still within the speed limits.
+TEST(TimeOptimalTest, CornersAreTurnedAtTheSpeedTheDrivesCanTurnInATick) {
   const std::vector<Eigen::VectorXd> one = Strike();
   const Eigen::VectorXd mid = 0.5 * (one[0] + one[1]) + Eigen::VectorXd::Unit(one[0].size(), 2) * 0.3;
-  const TimeOptimalDef def = Limits(1.0);
-  const TimeOptimalTiming first = TimeOptimalSamples(Nao(), RedPose(), Pose("guard"), robots::LimbId::kRArm,
-                                                     {one[0], mid}, [&] { auto d = def; d.end_at_rest = true; return d; }());
-  const TimeOptimalTiming second = TimeOptimalSamples(Nao(), RedPose(), Pose("guard"), robots::LimbId::kRArm, {mid, one[1]}, def);
-  const TimeOptimalTiming both = TimeOptimalSamples(Nao(), RedPose(), Pose("guard"), robots::LimbId::kRArm, {one[0], mid, one[1]}, def);
-  ASSERT_TRUE(first.ok && second.ok && both.ok);
-  EXPECT_NEAR(both.duration_s, first.duration_s + second.duration_s, 1e-12);
+  TimeOptimalDef stop = Limits(1.0);
+  stop.stop_at_corners = true;
+  TimeOptimalDef first_def = stop;
+  first_def.end_at_rest = true;
+  const auto time = [&](const std::vector<Eigen::VectorXd>& path, const TimeOptimalDef& def) {
+    const TimeOptimalTiming t = TimeOptimalSamples(Nao(), RedPose(), Pose("guard"), robots::LimbId::kRArm, path, def);
+    EXPECT_TRUE(t.ok) << t.message;
+    EXPECT_LE(t.peak_torque_fraction, 1.0 + 1e-9);
+    for (size_t i = 1; i < t.samples.size(); ++i) {
+      const Eigen::ArrayXd step = (t.samples[i] - t.samples[i - 1]).cwiseAbs().array();
+      EXPECT_TRUE((step <= def.speed_limit_rad_s.array() * def.tick_s * (1.0 + 1e-9)).all()) << "tick " << i;
+    }
+    return t.duration_s;
+  };
+  const double apart = time({one[0], mid}, first_def) + time({mid, one[1]}, stop);
+  EXPECT_NEAR(time({one[0], mid, one[1]}, stop), apart, 1e-12);
+  const double turning = time({one[0], mid, one[1]}, Limits(1.0));
+  EXPECT_LT(turning, apart - 0.01);  // at least 10 ms saved on this corner
+  // A corner with no turn (a straight line split in two) costs nothing.
+  const Eigen::VectorXd half = 0.5 * (one[0] + one[1]);
+  EXPECT_NEAR(time({one[0], half, one[1]}, Limits(1.0)), time(one, Limits(1.0)), 0.01 * time(one, Limits(1.0)));
 }
 
 TEST(TimeOptimalTest, DrivesTooWeakToHoldTheArmAreAMessage) {

@@ -4,7 +4,7 @@
 // scenarios/time_optimal.yaml) and the report's adaptive IK step
 // (PunchRequest::adaptive_step_max_m; scenarios/adaptive_step.yaml), each
 // against the same punch with Bezier timing and the fixed 0.5 mm step. Each
-// lands on the same link with nearly the same blow (stored figures) and much
+// lands on the same link with about the same blow (stored figures) and much
 // sooner, within the servo limit.
 #include <functional>
 
@@ -54,10 +54,13 @@ TEST(FastStrike, TimeOptimalTimingLandsNearlyTheSameBlowSooner) {
     r->timing = planner::Timing::kBezier;
   });
   EXPECT_EQ(topp.timing, "topp");
-  ExpectStrike(topp, 0.182, 0.364, kFixedStepFeatureWaypoints);
+  ExpectStrike(topp, 0.220, 0.199, kFixedStepFeatureWaypoints);
   ExpectStrike(bezier, kBezierImpact_n_s, kBezierContact_s, kFixedStepFeatureWaypoints);
-  // The point of it: 0.9 of the blow, at least 30% sooner (0.36 s against 0.55 s).
-  EXPECT_LT(topp.t_contact_s, 0.7 * bezier.t_contact_s);
+  // The point of it: as hard a blow (1.09 times), in under half the time
+  // (0.20 s against 0.55 s): Bezier's curve A stops at each of the 18 inner
+  // waypoints, the time-optimal timing turns them at speed.
+  EXPECT_GT(topp.impact_impulse_W.norm(), 0.9 * bezier.impact_impulse_W.norm());
+  EXPECT_LT(topp.t_contact_s, 0.5 * bezier.t_contact_s);
 }
 
 TEST(FastStrike, AdaptiveStepsLandTheSameBlowInHalfTheTime) {

@@ -35,6 +35,12 @@ struct TimeOptimalDef {
   Eigen::VectorXd torque_limit_n_m;
   int grid_per_segment = 100;  // gridpoints of s per segment, ends included: N + 1
   bool end_at_rest = false;
+  // true: the path stops at each inner waypoint (exact: a corner has
+  // unbounded curvature). false: it turns each corner at the speed whose
+  // change of direction the drives can make in one tick (the servo's
+  // setpoints are linear between ticks), cutting it by a fraction of a tick's
+  // travel.
+  bool stop_at_corners = false;
 };
 
 struct TimeOptimalTiming {
