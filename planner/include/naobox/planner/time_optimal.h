@@ -12,7 +12,9 @@
 // backward pass computes the set of x from which the path's end can still be
 // reached; the forward pass then takes the largest feasible u at each
 // gridpoint. A straight segment has no curvature, but a corner between two
-// has unbounded curvature: the path stops at each inner waypoint. The last
+// has unbounded curvature: followed exactly, the path stops there
+// (stop_at_corners); by default it turns each corner at the speed whose
+// change of direction the drives can make in one servo tick. The last
 // segment ends at rest, or (end_at_rest false, a strike passing through its
 // target) at the fastest speed the limits allow there.
 #pragma once
