@@ -200,6 +200,9 @@ struct CollisionScene::Impl {
     return !scratch->empty();
   }
 
+  int FirstTouchedExcept(const std::vector<int>& except, double within_m, std::vector<double>* slack_m,
+                         const std::vector<char>* only);
+
   // Index of fixed object for `link`, or -1.
   int FixedIndex(int link) const {
     for (size_t j = 0; j < fixed_placed.size(); ++j) {
@@ -299,8 +302,18 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
 
 int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double within_m,
                                        std::vector<double>* slack_m) const {
-  const size_t n = impl_->moving_objects.size();
-  const size_t m = impl_->fixed_objects.size();
+  return impl_->FirstTouchedExcept(except, within_m, slack_m, nullptr);
+}
+
+int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double within_m, std::vector<double>* slack_m,
+                                       const std::vector<char>& only) const {
+  return impl_->FirstTouchedExcept(except, within_m, slack_m, &only);
+}
+
+int CollisionScene::Impl::FirstTouchedExcept(const std::vector<int>& except, double within_m,
+                                             std::vector<double>* slack_m, const std::vector<char>* only) {
+  const size_t n = moving_objects.size();
+  const size_t m = fixed_objects.size();
   if (slack_m) slack_m->assign(n, std::numeric_limits<double>::infinity());
   const double cutoff = within_m + kBulletScreenMargin_m;
   // The fixed links that count, and their gap to the sphere round every
@@ -311,8 +324,8 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
   double* set_gap = m > gap_on_stack.size() ? gap_on_heap.data() : gap_on_stack.data();
   for (size_t j = 0; j < m; ++j) set_gap[j] = std::numeric_limits<double>::quiet_NaN();
   for (size_t j = 0; j < m; ++j) {
-    if (std::find(except.begin(), except.end(), impl_->fixed_placed[j].link) == except.end()) {
-      set_gap[j] = impl_->SetDistanceLowerBound(j);
+    if (std::find(except.begin(), except.end(), fixed_placed[j].link) == except.end()) {
+      set_gap[j] = SetDistanceLowerBound(j);
     }
   }
   // A fixed link this far from the set can neither be touched nor have its
@@ -330,11 +343,12 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
     // Each moving link's nearest fixed link by bounding spheres first: the
     // slack, and with it the horizon below, starts small.
     for (size_t i = 0; i < n; ++i) {
+      if (only && !(*only)[i]) continue;
       double nearest = std::numeric_limits<double>::infinity();
       size_t at = m;
       for (size_t j = 0; j < m; ++j) {
         if (!(set_gap[j] <= far)) continue;
-        const double g = SpheresGap(impl_->moving_placed[i], impl_->fixed_placed[j]);
+        const double g = SpheresGap(moving_placed[i], fixed_placed[j]);
         if (keep_spheres) spheres[i * m + j] = g;
         if (g < nearest) {
           nearest = g;
@@ -342,7 +356,7 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
         }
       }
       if (at == m) continue;
-      const double bound = LinkDistanceLowerBound(impl_->moving_placed[i], impl_->fixed_placed[at], nearest, far,
+      const double bound = LinkDistanceLowerBound(moving_placed[i], fixed_placed[at], nearest, far,
                                                   std::numeric_limits<double>::infinity());
       (*slack_m)[i] = std::max(0.0, bound - cutoff);
       if (i < nearest_of.size() && !(nearest > far)) {
@@ -355,7 +369,7 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
   // Fixed objects are in link order: the first touched one is the answer.
   for (size_t j = 0; j < m; ++j) {
     if (std::isnan(set_gap[j])) continue;
-    const PlacedLink& fixed = impl_->fixed_placed[j];
+    const PlacedLink& fixed = fixed_placed[j];
     if (set_gap[j] > far) {
       if (slack_m) {
         for (double& s : *slack_m) s = std::min(s, set_gap[j] - cutoff);
@@ -363,12 +377,13 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
       continue;
     }
     for (size_t i = 0; i < n; ++i) {
+      if (only && !(*only)[i]) continue;
       // The primitives are only worked out where they could lower the slack.
       const double horizon =
           slack_m ? cutoff + std::min(kSlackHorizon_m, (*slack_m)[i]) : cutoff;
       // A bound past the slack (or the cutoff) changes nothing below.
       const double enough = slack_m ? cutoff + (*slack_m)[i] : cutoff;
-      const PlacedLink& link = impl_->moving_placed[i];
+      const PlacedLink& link = moving_placed[i];
       const double bound = i < nearest_of.size() && nearest_of[i] == j ? nearest_bound[i]
                            : keep_spheres ? LinkDistanceLowerBound(link, fixed, spheres[i * m + j], horizon, enough)
                                           : LinkDistanceLowerBound(link, fixed, horizon, enough);
@@ -377,7 +392,7 @@ int CollisionScene::FirstTouchedExcept(const std::vector<int>& except, double wi
         continue;
       }
       scratch.clear();
-      impl_->PairQuery(i, j, within_m, &scratch);
+      PairQuery(i, j, within_m, &scratch);
       if (!scratch.empty()) return fixed.link;
       if (slack_m) (*slack_m)[i] = 0.0;
     }

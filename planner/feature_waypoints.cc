@@ -74,13 +74,18 @@ JointMoveChecker::JointMoveChecker(const robots::RobotModel& moving, const Eigen
 
 namespace {
 // Regions tested per sample after the hint, and of the latest ones: far
-// fewer than a query costs (more find next to nothing more).
-constexpr size_t kRegionsTried = 4;
+// fewer than a query costs. With a sample held in part queried for its
+// other links alone, a miss costs less, and the fewest tests overall came
+// with 2 and 3 (instructions per Table I plan, 1 to 6 of each tried).
+constexpr size_t kRegionsTried = 2;
 // Regions tried either side of the sample's fraction on the previous move.
-constexpr size_t kNeighboursTried = 4;
+constexpr size_t kNeighboursTried = 3;
 // The regions are only kept for chains of at most this many dofs (an arm
 // has 5, a leg 6): their lever dofs' values live on the stack.
 constexpr size_t kMaxLeverDofs = 8;
+// The share of a region's slack a link must still have at a sample for the
+// region to stand for it there (HeldInPart).
+constexpr double kKeptSlack = 0.5;
 }  // namespace
 
 // Regions of configurations known clear: around each centre (the lever
@@ -104,6 +109,8 @@ struct JointMoveChecker::ClearRegions {
   robots::Kinematics kin;
   Eigen::VectorXd q;
   std::vector<double> per_sample_m, samples_per_m, query_slack_m;
+  std::vector<double> left_m, candidate_left_m;
+  std::vector<char> query, candidate_query;
 };
 
 int JointMoveChecker::Cleared(const Eigen::VectorXd& q, double s, const std::vector<double>& samples_per_m) const {
@@ -167,6 +174,48 @@ int JointMoveChecker::Cleared(const Eigen::VectorXd& q, double s, const std::vec
   return -1;
 }
 
+bool JointMoveChecker::HeldInPart(const Eigen::VectorXd& q, std::vector<double>* left_m,
+                                  std::vector<char>* query) const {
+  ClearRegions& c = *cleared_;
+  const size_t dofs = lever_dofs_.size(), links = levers_.size();
+  const size_t n = c.count;
+  if (n == 0 || dofs > kMaxLeverDofs) return false;
+  std::array<double, kMaxLeverDofs> q_lever;
+  for (size_t d = 0; d < dofs; ++d) q_lever[d] = q[lever_dofs_[d]];
+  // How many links region r does not hold at q, with the slack the others
+  // have left (as Cleared works it out).
+  const auto held = [&](size_t r, std::vector<double>* left, std::vector<char>* not_held) {
+    const double* centre = &c.centres[r * dofs];
+    const double* slack = &c.slack_m[r * links];
+    std::array<double, kMaxLeverDofs> away;
+    for (size_t d = 0; d < dofs; ++d) away[d] = std::abs(q_lever[d] - centre[d]);
+    left->resize(links);
+    not_held->resize(links);
+    size_t missing = 0;
+    for (size_t i = 0; i < links; ++i) {
+      double moved = 0.0;
+      for (const Lever& lever : levers_[i]) moved += away[static_cast<size_t>(lever.column)] * lever.reach_m;
+      (*left)[i] = slack[i] - (moved * (1.0 + 1e-9) + 1e-15);
+      // A link that has used up half its slack is queried again: the
+      // slack it keeps would shrink with every sample held in part.
+      (*not_held)[i] = !((*left)[i] > kKeptSlack * slack[i]);
+      missing += (*not_held)[i] ? 1 : 0;
+    }
+    return missing;
+  };
+  // The latest region (most often this move's last query), then the hint.
+  size_t best = held(n - 1, left_m, query);
+  if (c.hint != n - 1) {
+    const size_t other = held(c.hint, &c.candidate_left_m, &c.candidate_query);
+    if (other < best) {
+      best = other;
+      std::swap(*left_m, c.candidate_left_m);
+      std::swap(*query, c.candidate_query);
+    }
+  }
+  return best < links;
+}
+
 void JointMoveChecker::AddCleared(const Eigen::VectorXd& q, const std::vector<double>& slack_m) const {
   if (lever_dofs_.size() > kMaxLeverDofs) return;
   for (double s : slack_m) {
@@ -219,13 +268,22 @@ bool JointMoveChecker::operator()(const Eigen::VectorXd& from, const Eigen::Vect
       continue;
     }
     ++*queries_;
+    // The links a region still holds need no query.
+    const bool in_part = HeldInPart(q, &c.left_m, &c.query);
     for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = from[i] + s * (to[i] - from[i]);
     robots::ForwardKinematicsOfLinks(*moving_, q, posed_links_, &kin);
     scene_->SetMoving(kin);
-    if (scene_->FirstTouchedExcept(allowed_, clearance_m_, &slack_m) >= 0) {
+    const int touched = in_part ? scene_->FirstTouchedExcept(allowed_, clearance_m_, &slack_m, c.query)
+                                : scene_->FirstTouchedExcept(allowed_, clearance_m_, &slack_m);
+    if (touched >= 0) {
       c.hint = start_hint;
       done();
       return false;
+    }
+    if (in_part) {
+      for (size_t i = 0; i < slack_m.size(); ++i) {
+        if (!c.query[i]) slack_m[i] = c.left_m[i];
+      }
     }
     const size_t before = c.count;
     AddCleared(q, slack_m);

@@ -122,5 +122,48 @@ TEST(CollisionTest, TouchingLinksAnswersAsTheContactList) {
   EXPECT_GT(touching, 50);  // the poses do reach the defender
 }
 
+TEST(CollisionTest, QueryOfSomeLinksAnswersAsTheirsInTheWholeQuery) {
+  // JointMoveChecker queries only the links its regions no longer hold:
+  // each link's answer and slack must be those of the query of every link.
+  const robots::RobotModel& nao = Nao();
+  const Eigen::VectorXd guard = Pose("guard");
+  const robots::Limb& arm = nao.limb(robots::LimbId::kRArm);
+  const std::vector<int> except{nao.limb(robots::LimbId::kHead).tip_link};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int touching = 0, clear = 0;
+  for (double distance : {0.22, testing::kTableDistance_m}) {
+    CollisionScene scene(nao, arm.links, nao, testing::BluePose(distance), guard);
+    const size_t n = scene.moving_links().size();
+    for (int k = 0; k < 200; ++k) {
+      Eigen::VectorXd q = guard;
+      for (int d : arm.dofs) {
+        const robots::Joint& j = nao.dof_joint(d);
+        q[d] = j.lower_rad + unit(rng) * (j.upper_rad - j.lower_rad);
+      }
+      scene.SetMoving(testing::RedPose(), q);
+      for (double within : {0.0, 0.005}) {
+        std::vector<double> slack, part_slack;
+        const bool touched = scene.FirstTouchedExcept(except, within, &slack) >= 0;
+        bool any = false;
+        for (size_t i = 0; i < n; ++i) {
+          std::vector<char> only(n, 0);
+          only[i] = 1;
+          const bool link_touched = scene.FirstTouchedExcept(except, within, &part_slack, only) >= 0;
+          any = any || link_touched;
+          if (!touched) {
+            EXPECT_FALSE(link_touched);
+            EXPECT_EQ(part_slack[i], slack[i]) << distance << " " << k << " " << i;
+          }
+        }
+        EXPECT_EQ(any, touched) << distance << " " << k;
+        (touched ? touching : clear) += 1;
+      }
+    }
+  }
+  EXPECT_GT(touching, 20);
+  EXPECT_GT(clear, 20);
+}
+
 }  // namespace
 }  // namespace naobox::planner

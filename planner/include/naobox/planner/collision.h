@@ -62,6 +62,11 @@ class CollisionScene {
   // `except`: a lower bound, 0 when only Bullet could tell.
   int FirstTouchedExcept(const std::vector<int>& except, double within_m,
                          std::vector<double>* slack_m) const;
+  // The same for the moving links i with only[i] alone (moving_links()
+  // order; the others are neither checked nor given a slack): each link's
+  // answer and slack are what the query of every link gives it.
+  int FirstTouchedExcept(const std::vector<int>& except, double within_m, std::vector<double>* slack_m,
+                         const std::vector<char>& only) const;
   // What a path planner asks after every step, answered as
   // Contacts(kTouchDistance_m) would: whether a moving link in `from_links`
   // touches `target`, and the first fixed link other than `target` (in link

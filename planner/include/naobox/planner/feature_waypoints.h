@@ -40,9 +40,12 @@ std::vector<int> ExtractFeatureWaypoints(const std::vector<Eigen::VectorXd>& pat
 // collision checking for single and multiple articulated robots in complex
 // environments", IEEE T-RO 21(3), 2005). The same bound clears a region
 // round each queried sample, kept for later moves: the moves from one
-// reference to neighbouring waypoints run side by side. The answer is the
-// same as querying every sample. Only the moving links and their parents are
-// posed: a move must not change other dofs that the scene's links depend on.
+// reference to neighbouring waypoints run side by side. A sample that a
+// region holds for some links only is queried for the others alone (the
+// region's slack, less how far the links may have moved, stands for the
+// rest). The answer is the same as querying every sample. Only the moving
+// links and their parents are posed: a move must not change other dofs that
+// the scene's links depend on.
 class JointMoveChecker {
  public:
   JointMoveChecker(const robots::RobotModel& moving, const Eigen::Isometry3d& X_WB,
@@ -65,6 +68,10 @@ class JointMoveChecker {
   // when q is in none.
   int Cleared(const Eigen::VectorXd& q, double s, const std::vector<double>& samples_per_m) const;
   void AddCleared(const Eigen::VectorXd& q, const std::vector<double>& slack_m) const;
+  // For a q in no region: a region that holds q for some of the links, the
+  // slack each of those has left at q ((*left_m)[i]), and which links it
+  // does not hold ((*query)[i]: these alone need a query); false when none.
+  bool HeldInPart(const Eigen::VectorXd& q, std::vector<double>* left_m, std::vector<char>* query) const;
   const robots::RobotModel* moving_;
   std::vector<int> posed_links_;  // the scene's moving links and their parents, parents first
   std::vector<std::vector<Lever>> levers_;  // per scene moving link: its joints
