@@ -53,6 +53,13 @@ bool Servo::TrajectoryActive(double t_s) const {
   return false;
 }
 
+bool Servo::DofOnTrajectory(int dof, double t_s) const {
+  const int index = trajectory_of_dof_[static_cast<size_t>(dof)];
+  if (index < 0) return false;
+  const robots::JointTrajectory& tr = trajectories_[static_cast<size_t>(index)];
+  return t_s <= tr.t_start_s + tr.duration_s() + 1e-9;
+}
+
 void Servo::Tick(double t_s) {
   // Goals of trajectory-driven dofs: the sample of this tick once started.
   for (int d = 0; d < model_->num_dofs(); ++d) {

@@ -826,13 +826,14 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       const YAML::Node rn = n[kRobotNames[i]];
       if (!rn) continue;
       robot_nodes[i] = rn;
-      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg", "joints_offset_deg"});
+      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg", "joints_offset_deg", "balance"});
       RobotSpec& spec = s.robots[i];
       if (rn["urdf"]) {
         spec.urdf_field = r.String(rn["urdf"], field + ".urdf");
         spec.urdf = ResolveUrdf(r, rn["urdf"], field + ".urdf", spec.urdf_field, file);
       }
       if (rn["pose"]) spec.pose = r.Choice(rn["pose"], field + ".pose", "pose", robots::PoseNames());
+      if (rn["balance"]) spec.balance = r.Bool(rn["balance"], field + ".balance");
     }
   }
   for (int i = 0; i < 2; ++i) {

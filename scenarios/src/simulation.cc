@@ -14,6 +14,7 @@
 #include "naobox/planner/whole_body.h"
 #include "naobox/referee/report.h"
 #include "naobox/robots/trajectory.h"
+#include "balance.h"
 #include "boxer.h"
 #include "strikes.h"
 
@@ -142,6 +143,24 @@ struct MoveRecord {
 };
 constexpr double kStepSettle_s = 0.3;
 
+// Whether `action` commands the robot's legs: a step, move, step_strike or
+// kick, or a pose that sets a leg joint.
+bool MovesLegs(const Action& action, const robots::RobotModel& model) {
+  bool legs = action.kind == Action::Kind::kStep || action.kind == Action::Kind::kMove ||
+              action.kind == Action::Kind::kStepStrike || action.kind == Action::Kind::kKick;
+  if (action.kind == Action::Kind::kPose) {
+    legs = !action.pose.pose.empty();  // a named pose sets every joint
+    for (const auto& [joint, deg] : action.pose.joints_deg) {
+      const int d = model.FindDof(joint);
+      for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+        const std::vector<int>& dofs = model.limb(leg).dofs;
+        legs = legs || std::find(dofs.begin(), dofs.end(), d) != dofs.end();
+      }
+    }
+  }
+  return legs;
+}
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -156,6 +175,7 @@ struct Simulation::Impl {
   std::vector<MoveRecord> moves;
   std::optional<referee::Referee> referee;  // with the scenario's referee: or fight: section
   std::optional<Boxer> boxers[2];           // fight mode's autonomous boxers
+  BalanceController balance[2];             // run for robots with robots.*.balance
 
   void Dispatch(const Action& action);
   void LetBoxersDecide();
@@ -173,6 +193,8 @@ void Simulation::Impl::Dispatch(const Action& action) {
   const int r = action.robot;
   const robots::RobotModel& model = *models[static_cast<size_t>(r)];
   InterruptMoves(action);
+  // The balance corrects the legs' new goals from the next tick.
+  if (MovesLegs(action, model)) balance[r].LegsCommanded();
   switch (action.kind) {
     case Action::Kind::kPose: {
       // A named pose sets every joint; joints_deg alone moves only those joints.
@@ -356,20 +378,7 @@ void Simulation::Impl::AdvanceMoves() {
 // An action that moves the robot's legs ends its move: the move stops
 // where it is (the footstep under way was replaced by the new motion).
 void Simulation::Impl::InterruptMoves(const Action& by) {
-  bool legs = by.kind == Action::Kind::kStep || by.kind == Action::Kind::kMove ||
-              by.kind == Action::Kind::kStepStrike || by.kind == Action::Kind::kKick;
-  if (by.kind == Action::Kind::kPose) {
-    const robots::RobotModel& model = *models[static_cast<size_t>(by.robot)];
-    legs = !by.pose.pose.empty();  // a named pose sets every joint
-    for (const auto& [joint, deg] : by.pose.joints_deg) {
-      const int d = model.FindDof(joint);
-      for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-        const std::vector<int>& dofs = model.limb(leg).dofs;
-        legs = legs || std::find(dofs.begin(), dofs.end(), d) != dofs.end();
-      }
-    }
-  }
-  if (!legs) return;
+  if (!MovesLegs(by, *models[static_cast<size_t>(by.robot)])) return;
   const double t = arena->time_s();
   for (size_t i = 0; i < moves.size(); ++i) {
     MoveRecord& move = moves[i];
@@ -505,6 +514,7 @@ struct SimulationState::Impl {
   std::vector<MoveRecord> moves;
   std::optional<referee::Referee> referee;
   std::optional<Boxer> boxers[2];
+  BalanceController balance[2];
 };
 
 std::uint64_t SimulationState::Hash() const {
@@ -527,8 +537,14 @@ SimulationState Simulation::Snapshot() {
   SimulationState state;
   state.arena_ = impl_->arena->Snapshot();
   state.impl_ = std::make_shared<const SimulationState::Impl>(
-      SimulationState::Impl{impl_.get(), impl_->next_action, impl_->strikes, impl_->steps, impl_->moves, impl_->referee,
-                            {impl_->boxers[0], impl_->boxers[1]}});
+      SimulationState::Impl{impl_.get(),
+                            impl_->next_action,
+                            impl_->strikes,
+                            impl_->steps,
+                            impl_->moves,
+                            impl_->referee,
+                            {impl_->boxers[0], impl_->boxers[1]},
+                            {impl_->balance[0], impl_->balance[1]}});
   return state;
 }
 
@@ -543,6 +559,7 @@ void Simulation::Restore(const SimulationState& state) {
   impl_->moves = state.impl_->moves;
   impl_->referee = state.impl_->referee;
   for (int r = 0; r < 2; ++r) impl_->boxers[r] = state.impl_->boxers[r];
+  for (int r = 0; r < 2; ++r) impl_->balance[r] = state.impl_->balance[r];
 }
 
 arena::StepStatus Simulation::Step() {
@@ -556,6 +573,13 @@ arena::StepStatus Simulation::Step() {
   }
   m.AdvanceMoves();
   if (m.scenario.fight) m.LetBoxersDecide();
+  // At a servo tick, after every command of this step: the arena ticks the
+  // servos at the start of the step.
+  if (m.arena->steps() % m.arena->compiled()->steps_per_tick() == 0) {
+    for (int r = 0; r < 2; ++r) {
+      if (m.scenario.robots[r].balance) m.balance[r].Tick(m.arena.get(), r);
+    }
+  }
   const arena::StepStatus status = m.arena->Step();
   if (status.ok) {
     m.strikes.Update(m.arena.get());
@@ -676,6 +700,17 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
                    {"max_backdriven_joint", name_or_null(st.max_backdriven_joint)},
                    {"max_backdriven_ratio", st.max_backdriven_ratio},
                    {"max_backdriven_ratio_joint", name_or_null(st.max_backdriven_ratio_joint)}};
+    // Only with the balance on: other reports stay as they were.
+    if (m.scenario.robots[r].balance) {
+      const BalanceController& b = m.balance[r];
+      const bool ran = b.ticks > 0;
+      rj["balance"] = {{"ticks", b.ticks},
+                       {"strategy_ticks", b.strategy_ticks},
+                       {"min_com_margin_m", ran ? Json(b.min_com_margin_m) : Json(nullptr)},
+                       {"final_com_margin_m", ran ? Json(b.final_com_margin_m) : Json(nullptr)},
+                       {"min_capture_margin_m", ran ? Json(b.min_capture_margin_m) : Json(nullptr)},
+                       {"max_sole_drift_m", b.max_sole_drift_m}};
+    }
     robots_json[kRobotNames[r]] = rj;
   }
   j["robots"] = robots_json;

@@ -62,6 +62,11 @@ class Servo {
   const Eigen::VectorXd& torque_limit_n_m() const { return torque_limit_; }
   // True while a trajectory has samples left at time t_s.
   bool TrajectoryActive(double t_s) const;
+  // True while `dof` follows a trajectory that has samples left at t_s.
+  bool DofOnTrajectory(int dof, double t_s) const;
+  // The goals the setpoints move toward (rad): held goals, and for
+  // trajectory-driven dofs the sample of the last tick.
+  const Eigen::VectorXd& goal() const { return goal_; }
 
  private:
   const robots::RobotModel* model_;

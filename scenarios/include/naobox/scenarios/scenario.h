@@ -33,6 +33,9 @@ struct RobotSpec {
   std::string pose = "guard";  // start pose name
   std::map<std::string, double> joints_deg;  // start overrides by joint name, degrees
   std::map<std::string, double> joints_offset_deg;  // added to the pose's angles, degrees
+  // The closed-loop standing balance (scenarios/src/balance.h) corrects the
+  // legs' setpoints at every servo tick while no leg action runs.
+  bool balance = false;
   // Loaded once by the reader, shared by both robots when their URDF is the
   // same file; null in a hand-made Scenario (the Simulation loads it then).
   std::shared_ptr<const robots::RobotModel> model;

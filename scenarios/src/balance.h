@@ -1,0 +1,80 @@
+// Closed-loop standing balance (robots.*.balance): at every servo tick
+// while the robot stands with no leg action running, the centre of mass
+// and its velocity are measured from the physics and the legs' setpoints
+// are corrected so that the capture point (Pratt et al., "Capture point: a
+// step toward humanoid push recovery", Humanoids 2006) returns over the
+// centre of the support polygon.
+//
+// - Ankle strategy: the whole body leans about the ankles (ankle pitch and
+//   roll, the hips turned back by as much so the torso stays upright),
+//   integrating the capture point's offset from the polygon's centre: the
+//   CoM settles over the centre, its velocity damped.
+// - When the capture point comes within kSaturationMargin_m of the
+//   polygon's edge the ankles can do no more (the centre of pressure is at
+//   the edge), and the hips and knees take over while it is there, each
+//   measured to help (docs/scenarios.md, "balance"): falling forward the
+//   torso bends forward at the hips, whose reaction pushes the hips back
+//   (the hip strategy: Horak and Nashner, J. Neurophysiol. 1986); to a side
+//   the hip rolls lean the torso towards the fall, the same reaction
+//   sideways, and the leg on that side straightens, lifting the hip the
+//   robot tips over; falling back both knees bend, lowering the CoM, which
+//   shortens the capture point's lead v / omega = v sqrt(z / g) (CoM height
+//   variation: Koolen et al., Humanoids 2016).
+//
+// Every correction is a servo goal, so the servo layer holds it to each
+// joint's speed limit.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "naobox/arena/arena.h"
+
+namespace naobox::scenarios {
+
+// What the controller measured at one tick, in the robot's start heading
+// (x forward, y left) about the support polygon's centre.
+struct BalanceMeasure {
+  bool upright = false;  // torso within 30 degrees of vertical, a sole on the floor
+  Eigen::Vector2d com_m = Eigen::Vector2d::Zero();  // CoM on the floor
+  Eigen::Vector2d com_velocity_m_s = Eigen::Vector2d::Zero();
+  Eigen::Vector2d capture_point_m = Eigen::Vector2d::Zero();  // com + velocity / omega
+  double com_height_m = 0.0;                                  // above the soles
+  double com_margin_m = 0.0;  // CoM to the polygon's edge, positive inside
+  double capture_margin_m = 0.0;
+  // The polygon's extent about its centre: back (< 0), front, right (< 0), left.
+  double back_m = 0.0, front_m = 0.0, right_m = 0.0, left_m = 0.0;
+  Eigen::Vector3d sole_W[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // left, right
+};
+
+BalanceMeasure MeasureBalance(const arena::Arena& arena, int r);
+
+// The controller of one robot, as a value (the simulation's snapshots copy it).
+struct BalanceController {
+  // The leg goals it corrects: the servo's when the legs were last left
+  // alone (a pose's, or where a step or walk ended). Empty while a leg
+  // action runs.
+  std::optional<Eigen::VectorXd> nominal;
+  double lean_forward_rad = 0.0;  // the ankle strategy's integral
+  double lean_left_rad = 0.0;
+  // How far each edge's hip and knee strategy is engaged, 0 to 1.
+  double strategy_front = 0.0, strategy_back = 0.0, strategy_left = 0.0, strategy_right = 0.0;
+
+  // What it saw while it ran (report.json's robots.*.balance).
+  long long ticks = 0;
+  long long strategy_ticks = 0;  // ticks with the hip or leg strategy on
+  double min_com_margin_m = 1e9;
+  double min_capture_margin_m = 1e9;
+  double final_com_margin_m = 0.0;
+  // Where the soles stood when it took over (after the last leg action).
+  std::optional<Eigen::Vector3d> sole_start_W[2];
+  double max_sole_drift_m = 0.0;
+
+  // One servo tick of robot r: commands the corrected leg goals, or, while
+  // a leg action runs or the robot is down, nothing.
+  void Tick(arena::Arena* arena, int r);
+  // A leg action (or a pose with legs) was just commanded: drop the nominal.
+  void LegsCommanded();
+};
+
+}  // namespace naobox::scenarios
