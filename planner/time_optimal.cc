@@ -278,15 +278,16 @@ TimeOptimalTiming TimeOptimalSamples(const robots::RobotModel& model, const Eige
         Forward(seg.dyn, def.torque_limit_n_m, seg.controllable, std::clamp(x_start, first.lo, first.hi));
     seg.u = profile.u;
     for (int i = 0; i <= grid; ++i) {
-      const size_t g = static_cast<size_t>(i);
-      seg.speed.push_back(std::sqrt(profile.x[g]));
+      const size_t at = static_cast<size_t>(i);
+      seg.speed.push_back(std::sqrt(profile.x[at]));
       if (i < grid) {
-        const Eigen::VectorXd tau = seg.dyn[g].m * profile.u[g] + seg.dyn[g].c * profile.x[g] + seg.dyn[g].g;
+        const PathDynamics& d = seg.dyn[at];
+        const Eigen::VectorXd tau = d.m * profile.u[at] + d.c * profile.x[at] + d.g;
         out.peak_torque_fraction = std::max(
             out.peak_torque_fraction, (tau.cwiseAbs().array() / def.torque_limit_n_m.array()).maxCoeff());
       }
       if (i > 0) {
-        const double v0 = seg.speed[g - 1], v1 = seg.speed[g];
+        const double v0 = seg.speed[at - 1], v1 = seg.speed[at];
         if (!(v0 + v1 > 0.0)) return fail("the path stops inside segment " + std::to_string(k + 1));
         seg.t.push_back(seg.t.back() + 2.0 * ds / (v0 + v1));
       }
@@ -307,7 +308,7 @@ TimeOptimalTiming TimeOptimalSamples(const robots::RobotModel& model, const Eige
       out.samples.push_back(waypoints.back());
       break;
     }
-    while (t - t_segment_start > segments[seg_index].t.back()) {
+    while (seg_index + 1 < segments.size() && t - t_segment_start > segments[seg_index].t.back()) {
       t_segment_start += segments[seg_index].t.back();
       ++seg_index;
     }
