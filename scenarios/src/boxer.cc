@@ -32,6 +32,8 @@ constexpr double kBlockTolerance_m = 0.005;
 constexpr double kToeClearance_m = 0.02;
 // Feet level within this (m, along the torso's x).
 constexpr double kLevelFeet_m = 0.01;
+// The longest walk it takes at once (m): it looks again when it ends.
+constexpr double kWalkMax_m = 0.3;
 // At most one step this often (s): a step takes 2 s, and one that could
 // not be planned is not retried at once.
 constexpr double kMoveRetry_s = 3.0;
@@ -202,6 +204,18 @@ Action Boxer::Move(const arena::Arena& arena, bool in) const {
   return a;
 }
 
+// A ZMP walk (the move action's default gait) `forward_m` along its heading;
+// the footsteps are the move's own: half a stride first, whole strides,
+// the other foot closing.
+Action Boxer::Walk(double forward_m) const {
+  Action a;
+  a.kind = Action::Kind::kMove;
+  a.robot = robot_;
+  a.index = -1;
+  a.move.walk.forward_m = std::clamp(forward_m, -kWalkMax_m, kWalkMax_m);
+  return a;
+}
+
 Action Boxer::Guard() const {
   Action a;
   a.kind = Action::Kind::kPose;
@@ -265,6 +279,14 @@ std::optional<Action> Boxer::Decide(const arena::Arena& arena, const BoutView& b
   if ((distance < style_.keep_min_m || distance > style_.keep_max_m) && t + kTimeEps_s >= next_move_s_) {
     next_move_s_ = t + kMoveRetry_s;
     const bool in = distance > style_.keep_max_m;
+    // Far outside its band: a walk, half the way to the band's middle (the
+    // opponent may be closing or backing off too); it looks again when the
+    // walk has ended.
+    const double forward_m = 0.5 * (distance - 0.5 * (style_.keep_min_m + style_.keep_max_m));
+    if (style_.walks && std::abs(forward_m) > kStep_m) {
+      ++(in ? tally_.walks_in : tally_.walks_out);
+      return Walk(forward_m);
+    }
     // A step in (the opponent just out of its reach) may carry a punch; not
     // held to recover_s: its fist leaves a second later, in the transfer.
     if (in) {

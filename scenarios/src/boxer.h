@@ -32,6 +32,7 @@ struct BoutView {
 struct BoxerTally {
   int punches = 0, blocks = 0, steps_in = 0, steps_out = 0, guards = 0;
   int step_strikes = 0;  // steps in that carried a punch (not in punches or steps_in)
+  int walks_in = 0, walks_out = 0;  // ZMP walks (a style that walks), not in steps_in or steps_out
   int no_opening = 0;  // decided to throw, but no punch was open (every plan blocked or out of reach)
 };
 
@@ -58,6 +59,7 @@ class Boxer {
   Action Guard() const;
   Action Block(const arena::Arena& arena, const Eigen::Vector3d& threatened, const Eigen::Vector3d& fist_ahead) const;
   Action Move(const arena::Arena& arena, bool in) const;
+  Action Walk(double forward_m) const;
 
   BoxerStyle style_;
   int robot_ = 0;

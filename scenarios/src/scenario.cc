@@ -506,7 +506,7 @@ BoxerStyle ReadBoxer(const Reader& r, const YAML::Node& node, const std::string&
   if (node.IsScalar()) return named(node, field);
   r.RequireMap(node, field, {"style", "aggression", "decide_every_s", "recover_s", "kinds", "blocks",
                              "block_speed_m_s", "block_distance_m", "keep_min_m", "keep_max_m", "guard_pitch_deg",
-                             "step_strike_share"});
+                             "step_strike_share", "footwork"});
   if (!node["style"]) r.Fail(node, field + ".style", "required: " + input::JoinNames(names));
   BoxerStyle st = named(node["style"], field + ".style");
   const auto number = [&](const char* key, double lo, double hi, const char* unit, double* out) {
@@ -524,6 +524,7 @@ BoxerStyle ReadBoxer(const Reader& r, const YAML::Node& node, const std::string&
   number("guard_pitch_deg", -30.0, 30.0, "deg", &st.guard_pitch_deg);
   number("step_strike_share", 0.0, 1.0, "", &st.step_strike_share);
   if (node["blocks"]) st.blocks = r.Bool(node["blocks"], field + ".blocks");
+  if (node["footwork"]) st.walks = r.Choice(node["footwork"], field + ".footwork", "footwork", {"step", "walk"}) == "walk";
   if (const YAML::Node k = node["kinds"]) {
     if (!k.IsSequence() || k.size() == 0) r.Fail(k, field + ".kinds", "expected a non-empty list of kinds ([jab, hook])");
     st.kinds.clear();

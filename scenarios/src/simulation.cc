@@ -859,6 +859,9 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
                                {"blocks", n.blocks},
                                {"steps_in", n.steps_in},
                                {"steps_out", n.steps_out},
+                               {"footwork", m.boxers[r]->style().walks ? "walk" : "step"},
+                               {"walks_in", n.walks_in},
+                               {"walks_out", n.walks_out},
                                {"back_to_guard", n.guards},
                                {"no_opening", n.no_opening}};
     }

@@ -1,6 +1,7 @@
 // Fight mode: scenarios/fight.yaml's two autonomous boxers, shortened to
 // one round, decide for themselves (both act, differently per seed), the
 // same seed gives the same report to the byte, and the referee decides.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -143,6 +144,59 @@ TEST(Fight, ABoxerJustOutOfReachStepsInWithAStrike) {
   EXPECT_EQ(report["match"]["result"]["knockdowns"][0], 0);
 }
 
+// The two styles 0.6 m apart, both walking: each first walks half the way
+// to its band's middle (the swarmer's 0.25-0.30 m: 0.1625 m; the
+// counterpuncher's 0.27-0.36 m: 0.1425 m), so that they meet inside both
+// bands, each place within 1 cm of its plan, and the swarmer throws within
+// 6 s (measured: 3.5 s), when boxers that step 4 cm every 3 s are still
+// 0.44 m apart; neither goes down.
+Json FromAfarReport(const std::string& footwork) {
+  const std::string yaml =
+      "name: from_afar\n"
+      "robots: {distance_m: 0.6, red: {pose: guard}, blue: {pose: guard}}\n"
+      "fight: {rounds: 1, round_s: 8, red: {style: swarmer, footwork: " + footwork +
+      "}, blue: {style: counterpuncher, footwork: " + footwork + "}}\n";
+  Simulation sim(ParseScenario(yaml, std::string(NAOBOX_SOURCE_DIR) + "/scenarios/from_afar.yaml"));
+  EXPECT_TRUE(sim.RunToEnd().ok);
+  return Json::parse(sim.ReportJson());
+}
+
+TEST(Fight, ABoxerThatWalksClosesFromAfar) {
+  const Json report = FromAfarReport("walk");
+  const Json& red = report["fight"]["red"];
+  EXPECT_EQ(red["footwork"], "walk");
+  EXPECT_GE(red["walks_in"].get<int>(), 1) << red.dump();
+  EXPECT_GE(report["fight"]["blue"]["walks_in"].get<int>(), 1) << report["fight"].dump();
+  ASSERT_TRUE(report.contains("moves")) << report.dump();
+  ASSERT_GE(report["moves"].size(), 2u) << report["moves"].dump();
+  const double band_middle_m[2] = {0.275, 0.315};
+  for (size_t r = 0; r < 2; ++r) {
+    const Json& walk = report["moves"][r];
+    EXPECT_EQ(walk["robot"], r == 0 ? "red" : "blue");
+    EXPECT_EQ(walk["at_s"].get<double>(), 0.0);
+    EXPECT_NEAR(walk["forward_m"].get<double>(), 0.5 * (0.6 - band_middle_m[r]), 1e-9);
+    EXPECT_EQ(walk["status"], "ok") << walk.dump();
+    EXPECT_LT(walk["place_error_m"].get<double>(), 0.01) << walk.dump();
+  }
+  // It closes in, and punches within the round, still on its feet.
+  double first_punch_s = 1e9;
+  for (const Json& s : report["strikes"]) {
+    if (s["robot"] == "red") first_punch_s = std::min(first_punch_s, s["at_s"].get<double>());
+  }
+  EXPECT_LT(first_punch_s, 6.0) << report["strikes"].dump();
+  EXPECT_EQ(report["match"]["result"]["knockdowns"][0], 0);
+  EXPECT_EQ(report["match"]["result"]["knockdowns"][1], 0);
+}
+
+TEST(Fight, ABoxerThatStepsDoesNotWalk) {
+  const Json report = FromAfarReport("step");
+  const Json& red = report["fight"]["red"];
+  EXPECT_EQ(red["footwork"], "step");
+  EXPECT_EQ(red["walks_in"], 0) << red.dump();
+  EXPECT_GE(red["steps_in"].get<int>(), 1) << red.dump();
+  EXPECT_FALSE(report.contains("moves")) << report["moves"].dump();
+}
+
 TEST(Fight, WithoutAShareTheStepInIsAPlainStep) {
   const Json report = StepInReport("0");
   const Json& red = report["fight"]["red"];
@@ -167,6 +221,20 @@ TEST(FightCommand, AShareOutOfRangeIsBadInput) {
   EXPECT_EQ(RunCommandLine(3, argv, o, e), kExitBadInput);
   EXPECT_NE(e.str().find(path), std::string::npos) << e.str();
   EXPECT_NE(e.str().find("fight.red.step_strike_share: must be in [0, 1]"), std::string::npos) << e.str();
+  std::filesystem::remove(file);
+}
+
+// An unknown footwork: one message naming the field and the choices, exit 2.
+TEST(FightCommand, AnUnknownFootworkIsBadInput) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "naobox_fight_footwork.yaml";
+  std::ofstream(file) << "name: footwork\nfight: {red: {style: swarmer, footwork: run}}\n";
+  const std::string path = file.string();
+  const char* argv[] = {"naobox", "validate", path.c_str()};
+  std::ostringstream o, e;
+  EXPECT_EQ(RunCommandLine(3, argv, o, e), kExitBadInput);
+  EXPECT_NE(e.str().find(path), std::string::npos) << e.str();
+  EXPECT_NE(e.str().find("fight.red.footwork"), std::string::npos) << e.str();
+  EXPECT_NE(e.str().find("walk"), std::string::npos) << e.str();
   std::filesystem::remove(file);
 }
 

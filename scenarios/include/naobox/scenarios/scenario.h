@@ -147,6 +147,11 @@ struct BoxerStyle {
   // punching side's foot steps, the fist lands in the weight transfer),
   // when one is open from there.
   double step_strike_share = 0.0;
+  // How it changes distance: false, one 4 cm step at a time (the step
+  // action's); true, further than one step outside its band it walks
+  // (a ZMP move) half the way to the band's middle, since the opponent may
+  // be closing or backing off too; within a step of the band it steps.
+  bool walks = false;
 };
 // The named styles: "swarmer" (presses, throws hooks and uppercuts often,
 // never blocks) and "counterpuncher" (keeps its distance, blocks, throws
