@@ -9,6 +9,7 @@
 #include "naobox/planner/momentum_bound.h"
 #include "naobox/planner/whole_body.h"
 #include "naobox/robots/kinematics.h"
+#include "moves.h"
 #include "strikes.h"
 
 namespace naobox::scenarios {
@@ -281,11 +282,16 @@ std::optional<Action> Boxer::Decide(const arena::Arena& arena, const BoutView& b
     const bool in = distance > style_.keep_max_m;
     // Far outside its band: a walk, half the way to the band's middle (the
     // opponent may be closing or backing off too); it looks again when the
-    // walk has ended.
+    // walk has ended. A walk the gait refuses from this stance (its ZMP
+    // off the soles, a joint over the servo limit) becomes a step.
     const double forward_m = 0.5 * (distance - 0.5 * (style_.keep_min_m + style_.keep_max_m));
     if (style_.walks && std::abs(forward_m) > kStep_m) {
-      ++(in ? tally_.walks_in : tally_.walks_out);
-      return Walk(forward_m);
+      Action walk = Walk(forward_m);
+      const MoveFootsteps footsteps = PlanMoveFootsteps(arena, robot_, walk.move.walk);
+      if (PlanMoveGait(arena, robot_, walk.move, footsteps.footsteps).status == planner::StepStatus::kOk) {
+        ++(in ? tally_.walks_in : tally_.walks_out);
+        return walk;
+      }
     }
     // A step in (the opponent just out of its reach) may carry a punch; not
     // held to recover_s: its fist leaves a second later, in the transfer.

@@ -16,6 +16,7 @@
 #include "naobox/robots/trajectory.h"
 #include "balance.h"
 #include "boxer.h"
+#include "moves.h"
 #include "strikes.h"
 
 namespace naobox::scenarios {
@@ -284,14 +285,10 @@ void Simulation::Impl::StartMove(const Action& action) {
   MoveRecord move;
   move.action = &action;
   move.origin_W = SoleMidpoint(*arena, r);
-  // The torso's heading on the floor (upright or not: a fallen robot's first
-  // footstep fails to plan, and the move says so).
-  Eigen::Vector3d forward = arena->state(r).X_WB.linear().col(0);
-  forward.z() = 0.0;
-  if (forward.norm() > 1e-6) move.forward_W = forward.normalized();
+  MoveFootsteps planned = PlanMoveFootsteps(*arena, r, action.move.walk);
+  move.forward_W = planned.forward_W;
   move.heading0_rad = Heading(arena->state(r).X_WB);
-  move.footsteps = planner::PlanWalk(SolePose(*arena, r, planner::Side::kLeft), SolePose(*arena, r, planner::Side::kRight),
-                                     move.forward_W, action.move.walk);
+  move.footsteps = std::move(planned.footsteps);
   move.next_at_s = arena->time_s();
   if (action.move.zmp_gait) {
     StartGait(&move);
@@ -309,11 +306,7 @@ void Simulation::Impl::StartGait(MoveRecord* move) {
   const int r = action.robot;
   const robots::RobotModel& model = *models[static_cast<size_t>(r)];
   const arena::RobotState& me = arena->state(r);
-  planner::GaitDef def = action.move.gait;
-  def.tick_s = arena->def().servo.tick_s;
-  def.max_step_deg = arena->def().servo.max_step_deg;
-  def.speed_limit_rad_s = arena->servo(r).limit_rad_s();
-  const planner::GaitPlan plan = planner::PlanGait(model, me.X_WB, me.q, move->footsteps, def);
+  const planner::GaitPlan plan = PlanMoveGait(*arena, r, action.move, move->footsteps);
   const double t = arena->time_s();
   if (plan.status != planner::StepStatus::kOk) {
     move->status = "step_failed";
@@ -322,7 +315,7 @@ void Simulation::Impl::StartGait(MoveRecord* move) {
     return;
   }
   robots::JointTrajectory legs = LegsOf(model, plan.trajectory);
-  legs.t_start_s = NextTick(t, def.tick_s);
+  legs.t_start_s = NextTick(t, arena->def().servo.tick_s);
   const int index = static_cast<int>(moves.size());
   Eigen::Isometry3d soles[2] = {SolePose(*arena, r, planner::Side::kLeft), SolePose(*arena, r, planner::Side::kRight)};
   for (size_t k = 0; k < move->footsteps.size(); ++k) {
