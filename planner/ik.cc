@@ -57,6 +57,14 @@ Eigen::Matrix<double, Eigen::Dynamic, 1, 0, Matrix::MaxColsAtCompileTime, 1> Svd
   for (Eigen::Index i = 0; i < s.size(); ++i) {
     if (s[i] > floor) s_inv[i] = 1.0 / s[i];
   }
+  if (s.size() < svd.matrixU().cols()) {
+    // Fewer columns than rows (the head's 2 dofs): the thin U of a 3-row
+    // matrix is stored in a fixed 3x3, only its first s.size() columns
+    // computed. The product over all three read past V and S+ into memory
+    // never written (valgrind), so such a step depended on what the stack
+    // held; it takes the computed columns only.
+    return svd.matrixV() * s_inv.asDiagonal() * (svd.matrixU().leftCols(s.size()).transpose() * dp);
+  }
   return svd.matrixV() * s_inv.asDiagonal() * (svd.matrixU().transpose() * dp);
 }
 

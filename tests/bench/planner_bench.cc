@@ -4,6 +4,7 @@
 // and scenarios/kick.yaml; the ZMP walk of scenarios/footwork.yaml.
 #include <benchmark/benchmark.h>
 
+#include "../../planner/ik_step.h"
 #include "../planner/test_setup.h"
 #include "naobox/planner/collision.h"
 #include "naobox/planner/gait.h"
@@ -55,7 +56,24 @@ void BM_IkStepWholeBodyFk(benchmark::State& state) {
     benchmark::DoNotOptimize(r.q.data());
   }
 }
+// The step as the planner's loop takes it (punch.cc): in place on q, no
+// copy of the configuration returned.
+void BM_IkStepInPlace(benchmark::State& state) {
+  const Eigen::VectorXd q0 = Pose("guard");
+  Eigen::VectorXd q = q0;
+  const robots::Limb& arm = Nao().limb(robots::LimbId::kRArm);
+  robots::Kinematics kin;
+  robots::ForwardKinematics(Nao(), planner::testing::RedPose(), q, &kin);
+  const planner::IkOptions options;
+  for (auto _ : state) {
+    q = q0;
+    robots::ForwardKinematicsOfLinks(Nao(), q, arm.links, &kin);
+    planner::internal::IkStepInPlace(Nao(), kin, robots::LimbId::kRArm, Eigen::Vector3d(5e-4, 0, 0), options, &q);
+    benchmark::DoNotOptimize(q.data());
+  }
+}
 BENCHMARK(BM_IkStep);
+BENCHMARK(BM_IkStepInPlace);
 BENCHMARK(BM_IkStepDampedLeastSquares);
 BENCHMARK(BM_IkStepWholeBodyFk);
 
