@@ -262,6 +262,7 @@ const char* ActionKind(const scenarios::Action& a) {
     case scenarios::Action::Kind::kStep: return "step";
     case scenarios::Action::Kind::kMove: return "move";
     case scenarios::Action::Kind::kPush: return "push";
+    case scenarios::Action::Kind::kGetUp: return "get_up";
   }
   return "?";
 }

@@ -316,7 +316,7 @@ void ReadPunchRequest(const Reader& r, const YAML::Node& node, const std::string
 }
 
 // The keys that name what an action does: exactly one per action.
-const std::vector<std::string> kActionKinds = {"pose", "punch", "step_strike", "kick", "step", "move", "push"};
+const std::vector<std::string> kActionKinds = {"pose", "punch", "step_strike", "kick", "step", "move", "push", "get_up"};
 
 // The keys an action's mapping may hold: `keys` (at_s, robot), the pose's
 // joint changes, and the kinds.
@@ -451,6 +451,17 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
       r.Fail(push_node["link"] ? push_node["link"] : push_node, pf + ".link",
              "unknown link '" + input::Printable(a->push.link) + "' of " + model.source() +
                  input::DidYouMean(a->push.link, names));
+    }
+  } else if (const YAML::Node get_up = an["get_up"]) {
+    a->kind = Action::Kind::kGetUp;
+    const std::string pf = field + ".get_up";
+    // `get_up: {}`; an empty value (`get_up:`) too.
+    if (!get_up.IsNull()) {
+      r.RequireMap(get_up, pf, {"side"});
+      if (get_up["side"]) {
+        const std::string side = r.Choice(get_up["side"], pf + ".side", "side", {"auto", "front", "back"});
+        if (side != "auto") a->get_up.front = side == "front";
+      }
     }
   }
 }
@@ -827,7 +838,7 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       const YAML::Node rn = n[kRobotNames[i]];
       if (!rn) continue;
       robot_nodes[i] = rn;
-      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg", "joints_offset_deg", "balance"});
+      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg", "joints_offset_deg", "balance", "get_up"});
       RobotSpec& spec = s.robots[i];
       if (rn["urdf"]) {
         spec.urdf_field = r.String(rn["urdf"], field + ".urdf");
@@ -835,6 +846,7 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       }
       if (rn["pose"]) spec.pose = r.Choice(rn["pose"], field + ".pose", "pose", robots::PoseNames());
       if (rn["balance"]) spec.balance = r.Bool(rn["balance"], field + ".balance");
+      if (rn["get_up"]) spec.get_up = r.Bool(rn["get_up"], field + ".get_up");
     }
   }
   for (int i = 0; i < 2; ++i) {

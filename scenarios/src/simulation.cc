@@ -16,6 +16,7 @@
 #include "naobox/robots/trajectory.h"
 #include "balance.h"
 #include "boxer.h"
+#include "get_up.h"
 #include "moves.h"
 #include "strikes.h"
 
@@ -148,7 +149,8 @@ constexpr double kStepSettle_s = 0.3;
 // kick, or a pose that sets a leg joint.
 bool MovesLegs(const Action& action, const robots::RobotModel& model) {
   bool legs = action.kind == Action::Kind::kStep || action.kind == Action::Kind::kMove ||
-              action.kind == Action::Kind::kStepStrike || action.kind == Action::Kind::kKick;
+              action.kind == Action::Kind::kStepStrike || action.kind == Action::Kind::kKick ||
+              action.kind == Action::Kind::kGetUp;
   if (action.kind == Action::Kind::kPose) {
     legs = !action.pose.pose.empty();  // a named pose sets every joint
     for (const auto& [joint, deg] : action.pose.joints_deg) {
@@ -177,8 +179,14 @@ struct Simulation::Impl {
   std::optional<referee::Referee> referee;  // with the scenario's referee: or fight: section
   std::optional<Boxer> boxers[2];           // fight mode's autonomous boxers
   BalanceController balance[2];             // run for robots with robots.*.balance
+  // Get-ups (get_up actions, and robots.*.get_up's own), in start order;
+  // with robots.*.get_up, how many it started and since when it lay still.
+  std::vector<GetUpRecord> get_ups;
+  int auto_get_ups[2] = {0, 0};
+  std::optional<double> still_since_s[2];
 
   void Dispatch(const Action& action);
+  void AutoGetUp();
   void LetBoxersDecide();
   // Plans and starts one step; false when it cannot be planned (recorded).
   bool StartStep(int robot, double at_s, planner::StepDef def, int move);
@@ -194,6 +202,12 @@ void Simulation::Impl::Dispatch(const Action& action) {
   const int r = action.robot;
   const robots::RobotModel& model = *models[static_cast<size_t>(r)];
   InterruptMoves(action);
+  // A later motion of the legs (or a pose) replaces a get-up under way.
+  for (GetUpRecord& g : get_ups) {
+    if (g.robot != r || g.status != "running" || !(MovesLegs(action, model) || action.kind == Action::Kind::kPose)) continue;
+    g.status = "interrupted";
+    g.note = action.index >= 0 ? "by actions[" + std::to_string(action.index) + "]" : "by a later motion";
+  }
   // The balance corrects the legs' new goals from the next tick.
   if (MovesLegs(action, model)) balance[r].LegsCommanded();
   switch (action.kind) {
@@ -237,6 +251,40 @@ void Simulation::Impl::Dispatch(const Action& action) {
                           arena->compiled()->start_heading(r) * action.push.impulse_n_s);
       break;
     }
+    case Action::Kind::kGetUp: {
+      std::optional<GetUpSide> side;
+      if (action.get_up.front) side = *action.get_up.front ? GetUpSide::kFront : GetUpSide::kBack;
+      get_ups.push_back(StartGetUp(arena.get(), r, side, "action", action.index));
+      break;
+    }
+  }
+}
+
+// robots.*.get_up: a robot down and lying still for kAutoGetUpWait_s, with
+// no get-up under way, starts one of the side it lies on.
+void Simulation::Impl::AutoGetUp() {
+  constexpr double kAutoGetUpWait_s = 0.3;
+  const double t = arena->time_s();
+  for (int r = 0; r < 2; ++r) {
+    if (!scenario.robots[r].get_up || auto_get_ups[r] >= kMaxAutoGetUps) continue;
+    bool running = false;
+    for (const GetUpRecord& g : get_ups) running = running || (g.robot == r && g.status == "running");
+    if (running || !DownAndStill(*arena, r)) {
+      still_since_s[r].reset();
+      continue;
+    }
+    if (!still_since_s[r]) still_since_s[r] = t;
+    if (t + 1e-9 < *still_since_s[r] + kAutoGetUpWait_s) continue;
+    Action get_up;
+    get_up.at_s = t;
+    get_up.robot = r;
+    get_up.kind = Action::Kind::kGetUp;
+    get_up.index = -1;
+    InterruptMoves(get_up);
+    balance[r].LegsCommanded();
+    get_ups.push_back(StartGetUp(arena.get(), r, std::nullopt, "auto", -1));
+    ++auto_get_ups[r];
+    still_since_s[r].reset();
   }
 }
 
@@ -508,6 +556,9 @@ struct SimulationState::Impl {
   std::optional<referee::Referee> referee;
   std::optional<Boxer> boxers[2];
   BalanceController balance[2];
+  std::vector<GetUpRecord> get_ups;
+  int auto_get_ups[2] = {0, 0};
+  std::optional<double> still_since_s[2];
 };
 
 std::uint64_t SimulationState::Hash() const {
@@ -537,7 +588,10 @@ SimulationState Simulation::Snapshot() {
                             impl_->moves,
                             impl_->referee,
                             {impl_->boxers[0], impl_->boxers[1]},
-                            {impl_->balance[0], impl_->balance[1]}});
+                            {impl_->balance[0], impl_->balance[1]},
+                            impl_->get_ups,
+                            {impl_->auto_get_ups[0], impl_->auto_get_ups[1]},
+                            {impl_->still_since_s[0], impl_->still_since_s[1]}});
   return state;
 }
 
@@ -553,6 +607,9 @@ void Simulation::Restore(const SimulationState& state) {
   impl_->referee = state.impl_->referee;
   for (int r = 0; r < 2; ++r) impl_->boxers[r] = state.impl_->boxers[r];
   for (int r = 0; r < 2; ++r) impl_->balance[r] = state.impl_->balance[r];
+  impl_->get_ups = state.impl_->get_ups;
+  for (int r = 0; r < 2; ++r) impl_->auto_get_ups[r] = state.impl_->auto_get_ups[r];
+  for (int r = 0; r < 2; ++r) impl_->still_since_s[r] = state.impl_->still_since_s[r];
 }
 
 arena::StepStatus Simulation::Step() {
@@ -569,14 +626,24 @@ arena::StepStatus Simulation::Step() {
   // At a servo tick, after every command of this step: the arena ticks the
   // servos at the start of the step.
   if (m.arena->steps() % m.arena->compiled()->steps_per_tick() == 0) {
+    m.AutoGetUp();
+    bool getting_up[2] = {false, false};
+    for (GetUpRecord& g : m.get_ups) {
+      if (g.status != "running") continue;
+      TickGetUp(m.arena.get(), &g);
+      getting_up[g.robot] = true;
+    }
     for (int r = 0; r < 2; ++r) {
-      if (m.scenario.robots[r].balance) m.balance[r].Tick(m.arena.get(), r);
+      // A get-up holds the legs: the balance takes them over when it ends.
+      if (getting_up[r]) m.balance[r].LegsCommanded();
+      if (m.scenario.robots[r].balance && !getting_up[r]) m.balance[r].Tick(m.arena.get(), r);
     }
   }
   const arena::StepStatus status = m.arena->Step();
   if (status.ok) {
     m.strikes.Update(m.arena.get());
     m.MeasureSteps();
+    for (GetUpRecord& g : m.get_ups) UpdateGetUp(*m.arena, &g);
     if (m.referee) m.referee->Update(*m.arena);
   }
   return status;
@@ -788,6 +855,41 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
       steps.push_back(sj);
     }
     j["footsteps"] = steps;
+  }
+  // Only with get-ups: other reports are as they were.
+  if (!m.get_ups.empty()) {
+    Json get_ups = Json::array();
+    for (const GetUpRecord& g : m.get_ups) {
+      Json gj;
+      gj["robot"] = kRobotNames[g.robot];
+      gj["trigger"] = g.trigger;
+      gj["action"] = g.action_index >= 0 ? Json(g.action_index) : Json(nullptr);
+      gj["at_s"] = g.at_s;
+      gj["side"] = GetUpSideName(g.side);
+      gj["side_from"] = g.side_from;
+      gj["status"] = g.status;
+      if (!g.note.empty()) gj["note"] = g.note;
+      const bool moved = g.status != "not_down";
+      gj["motion_s"] = moved ? Json(g.motion_s) : Json(nullptr);
+      gj["motion_end_s"] = moved ? Json(g.motion_end_s) : Json(nullptr);
+      const bool judged = g.status == "up" || g.status == "failed";
+      gj["judged_at_s"] = judged ? Json(g.judged_at_s) : Json(nullptr);
+      gj["up_at_s"] = g.status == "up" ? Json(*g.up_at_s) : Json(nullptr);
+      gj["time_to_stand_s"] = g.status == "up" ? Json(*g.up_at_s - g.at_s) : Json(nullptr);
+      gj["final_tilt_deg"] = judged ? Json(g.final_tilt_deg) : Json(nullptr);
+      gj["final_torso_height_m"] = judged ? Json(g.final_torso_height_m) : Json(nullptr);
+      gj["soles_m"] = judged ? Json::array({Vec(g.sole_W[0]), Vec(g.sole_W[1])}) : Json(nullptr);
+      gj["max_commanded_step_ratio"] = moved ? Json(g.max_commanded_step_ratio) : Json(nullptr);
+      gj["balance_ticks"] = moved ? Json(g.balance_ticks) : Json(nullptr);
+      gj["max_setpoint_speed_ratio"] = moved ? Json(g.max_setpoint_speed_ratio) : Json(nullptr);
+      gj["max_setpoint_speed_ratio_joint"] =
+          g.max_setpoint_speed_ratio_joint.empty() ? Json(nullptr) : Json(g.max_setpoint_speed_ratio_joint);
+      gj["max_joint_speed_ratio"] = moved ? Json(g.max_joint_speed_ratio) : Json(nullptr);
+      gj["max_joint_speed_ratio_joint"] =
+          g.max_joint_speed_ratio_joint.empty() ? Json(nullptr) : Json(g.max_joint_speed_ratio_joint);
+      get_ups.push_back(gj);
+    }
+    j["get_ups"] = get_ups;
   }
   if (!m.moves.empty()) {
     Json moves = Json::array();

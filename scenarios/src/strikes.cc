@@ -274,6 +274,7 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
     case Action::Kind::kStep:
     case Action::Kind::kMove:
     case Action::Kind::kPush:
+    case Action::Kind::kGetUp:
       motions_.pop_back();  // not strikes (the simulation does not start them here)
       return;
   }

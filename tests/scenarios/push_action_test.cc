@@ -2,7 +2,7 @@
 // of 2 N s on its torso and stays up; one of 4 N s topples it, and the report
 // says when, which way and which link met the floor first. Measured with no
 // balance controller (docs/scenarios.md, "push"): 2.5 N s to either side is
-// the largest recovered, 3 N s falls. The bundled knockdown, counted out. And
+// the largest recovered, 3 N s falls. The bundled knockdown backwards, counted out. And
 // the action's bad input.
 #include <string>
 
@@ -55,9 +55,10 @@ TEST(PushAction, AHarderShoveTopplesItAndTheFallIsReported) {
   }
 }
 
-// scenarios/knockdown.yaml: blue shoved over backwards, counted out.
+// scenarios/knockdown_back.yaml: blue shoved over backwards, counted out
+// (its get-up from the back fails: get_up_test.cc).
 TEST(PushAction, TheBundledKnockdownEndsInAKnockOut) {
-  Scenario scenario = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/knockdown.yaml");
+  Scenario scenario = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/knockdown_back.yaml");
   scenario.output.frames = false;
   Simulation sim(scenario);
   ASSERT_TRUE(sim.RunToEnd().ok);

@@ -36,6 +36,9 @@ struct RobotSpec {
   // The closed-loop standing balance (scenarios/src/balance.h) corrects the
   // legs' setpoints at every servo tick while no leg action runs.
   bool balance = false;
+  // After a fall, lying still, the robot gets up by itself (a get_up of the
+  // side it lies on), at most kMaxAutoGetUps times in a run.
+  bool get_up = false;
   // Loaded once by the reader, shared by both robots when their URDF is the
   // same file; null in a hand-made Scenario (the Simulation loads it then).
   std::shared_ptr<const robots::RobotModel> model;
@@ -105,8 +108,15 @@ struct PushAction {
   std::string link = "torso";  // a link of the robot's URDF
   static constexpr input::Range kImpulseRange{-20.0, 20.0, false, "N s"};
 };
+// Getting up after a fall (scenarios/src/get_up.h): the keyframed motion of
+// the side the robot lies on, measured from its torso when `side` is not
+// given ("front": face down, "back").
+struct GetUpAction {
+  std::optional<bool> front;  // none: measured
+};
+inline constexpr int kMaxAutoGetUps = 3;
 struct Action {
-  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep, kMove, kPush };
+  enum class Kind { kPose, kPunch, kStepStrike, kKick, kStep, kMove, kPush, kGetUp };
   double at_s = 0.0;
   int robot = 0;  // 0 red, 1 blue
   Kind kind = Kind::kPose;
@@ -117,6 +127,7 @@ struct Action {
   StepAction step;
   MoveAction move;
   PushAction push;
+  GetUpAction get_up;
   int index = 0;  // position in the actions list, for messages ("actions[3]"); -1 commanded (ParseCommand)
 };
 
