@@ -618,6 +618,29 @@ void AimStep(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WSole, co
   def->com_inward_m = goal.com_inward_m;
 }
 
+namespace {
+
+// The furthest point of a collision shape (at X_WS) along the unit direction d.
+double FurthestAlong(const robots::Shape& shape, const Eigen::Isometry3d& X_WS, const Eigen::Vector3d& d) {
+  const Eigen::Vector3d d_S = X_WS.linear().transpose() * d;
+  double extent = 0.0;
+  switch (shape.type) {
+    case robots::ShapeType::kBox:
+      extent = 0.5 * shape.box_size_m.cwiseProduct(d_S.cwiseAbs()).sum();
+      break;
+    case robots::ShapeType::kSphere:
+      extent = shape.radius_m;
+      break;
+    case robots::ShapeType::kCylinder:
+      extent = 0.5 * shape.length_m * std::abs(d_S.z()) +
+               shape.radius_m * std::sqrt(std::max(0.0, 1.0 - d_S.z() * d_S.z()));
+      break;
+  }
+  return X_WS.translation().dot(d) + extent;
+}
+
+}  // namespace
+
 // A kicking foot in the air only leans towards flat: the Nao's ankle roll
 // range cannot keep it flat with the weight over the other foot.
 constexpr double kAirborneSoleWeight = 0.1;
@@ -626,6 +649,12 @@ constexpr double kLimitClearance_rad = 0.02;  // keep joint goals off their limi
 const std::vector<std::pair<std::string_view, double>> kKickArms = {
     {"LShoulderPitch", -0.9}, {"LShoulderRoll", 0.45}, {"LElbowYaw", -1.2}, {"LElbowRoll", -1.3},
     {"RShoulderPitch", -0.9}, {"RShoulderRoll", -0.45}, {"RElbowYaw", 1.2}, {"RElbowRoll", 1.3}};
+
+KickDef LowKick(KickDef def) {
+  def.lean_back_rad = 0.0;
+  def.extended_hip_pitch_rad = -1.4;
+  return def;
+}
 
 KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB,
                   const Eigen::VectorXd& q0, const Eigen::Vector3d& face_W, const KickDef& def) {
@@ -696,10 +725,10 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
       }, true);
   if (ok) {
     // The extended configuration, in joint space: the kicking leg straight
-    // and as near horizontal as its hip allows, the sole facing the target;
-    // the stance leg keeps the CoM over the stance foot with the torso leaned
-    // back. The torso is higher than the Nao's hip: only a horizontal leg
-    // brings the foot up to it.
+    // at the extended hip angle (by default as high as the hip allows), the
+    // sole facing the target; the stance leg keeps the CoM over the stance
+    // foot with the torso leaned back. The torso is higher than the Nao's
+    // hip: only a leg raised above horizontal brings the foot up to it.
     WholeBodyGoal g;
     g.stance = stance;
     g.X_WStance = X_WStance;
@@ -710,7 +739,12 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
     const robots::Limb& leg = model.limb(LegOf(def.kicking));
     for (int d : leg.dofs) {
       const robots::Joint& j = model.dof_joint(d);
-      if (j.name.find("HipPitch") != std::string::npos) q_extended[d] = j.lower_rad + kLimitClearance_rad;
+      if (j.name.find("HipPitch") != std::string::npos) {
+        q_extended[d] = std::isnan(def.extended_hip_pitch_rad)
+                            ? j.lower_rad + kLimitClearance_rad
+                            : std::clamp(def.extended_hip_pitch_rad, j.lower_rad + kLimitClearance_rad,
+                                         j.upper_rad - kLimitClearance_rad);
+      }
       if (j.name.find("KneePitch") != std::string::npos) q_extended[d] = std::max(j.lower_rad, 0.0) + kLimitClearance_rad;
       if (j.name.find("AnklePitch") != std::string::npos) q_extended[d] = def.extended_ankle_rad;
     }
@@ -724,22 +758,48 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
     robots::ForwardKinematics(model, extended.X_WB, extended.q, &kin_ext);
     X_WExtended = kin_ext.X_WL[At(leg.tip_link)];
     plan.sole_goal_W = X_WExtended.translation();
-    const double short_by = (face_W - X_WExtended.translation()).dot(forward);
+    // The reach is the foot's, not the sole frame's: with the leg raised
+    // the heel's edge leads the sole by a few centimetres.
+    const int foot = model.link(leg.tip_link).parent_link;
+    double reach = X_WExtended.translation().dot(forward);
+    for (const robots::Shape& shape : model.link(foot).collisions) {
+      reach = std::max(reach, FurthestAlong(shape, kin_ext.X_WL[At(foot)] * shape.X_LS, forward));
+    }
+    plan.reach_past_face_m = reach - face_W.dot(forward);
+    const double short_by = -plan.reach_past_face_m;
     if (short_by > -def.min_penetration_m) {
       plan.status = StepStatus::kIkFailed;
-      plan.message = "the kick cannot reach the target: the extended sole stops " + std::to_string(short_by) +
-                     " m short of its face (move the robots closer)";
+      plan.message = "the kick cannot reach the target: the extended foot passes its face by " +
+                     std::to_string(-short_by) + " m, less than " + std::to_string(def.min_penetration_m) +
+                     " m (move the robots closer)";
       return plan;
     }
     const Eigen::VectorXd q_chamber = b.q();
-    // Cock the leg: thigh up to the same hip angle, knee folded, so that the
-    // strike only unfolds the knee and the foot rises in front of the knee
-    // (swept up from below it would meet the opponent's shins first).
+    // Cock the leg: knee folded (first, with fold_s), then the thigh up to
+    // the extended hip angle, so that the strike only unfolds the knee and
+    // the foot rises in front of the knee (swept up from below with the
+    // thigh it would meet the opponent's shins first).
     Eigen::VectorXd q_cocked = q_extended;
     for (int d : leg.dofs) {
       const robots::Joint& j = model.dof_joint(d);
       if (j.name.find("KneePitch") != std::string::npos) q_cocked[d] = std::min(def.cocked_knee_rad, j.upper_rad - kLimitClearance_rad);
       if (j.name.find("AnklePitch") != std::string::npos) q_cocked[d] = def.cocked_ankle_rad;
+    }
+    if (def.fold_s > 0.0) {
+      // The knee and ankle fold first, the thigh still where the chamber left it.
+      Eigen::VectorXd q_folded = b.q();
+      for (int d : leg.dofs) {
+        const std::string& name = model.dof_joint(d).name;
+        if (name.find("KneePitch") != std::string::npos || name.find("AnklePitch") != std::string::npos) {
+          q_folded[d] = q_cocked[d];
+        }
+      }
+      b.BlendJoints(leg.dofs, q_folded);
+      if (!b.Phase(def.fold_s, [&](double, WholeBodyGoal* h) { *h = g; }, true)) {
+        plan.status = b.status();
+        plan.message = b.message();
+        return plan;
+      }
     }
     b.BlendJoints(leg.dofs, q_cocked);
     if (!b.Phase(def.cock_s, [&](double, WholeBodyGoal* h) { *h = g; }, true)) {

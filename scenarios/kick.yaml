@@ -1,8 +1,8 @@
-# Kick: red shifts onto its left leg and drives the right sole at blue's torso; blue's shin is in the way.
+# Kick: red leans back, folds its right knee, raises the thigh and unfolds the knee into blue's torso, over blue's bent knees; 0.34 m, since closer the rising foot meets blue's thighs first.
 name: kick
-duration_s: 5.0
+duration_s: 6.0
 robots:
-  distance_m: 0.27
+  distance_m: 0.34
   red: {pose: guard}
   blue: {pose: guard}
 actions:

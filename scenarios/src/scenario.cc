@@ -383,7 +383,12 @@ void ReadActionBody(const Reader& r, const YAML::Node& an, const std::string& fi
                               : planner::Side::kRight;
     }
     if (kick_node["target"]) {
-      planner::ParseTarget(r.Choice(kick_node["target"], pf + ".target", "target", TargetNames()), &kick.target);
+      // The punches' targets and the low kick's thigh.
+      std::vector<std::string> targets = TargetNames();
+      targets.push_back("thigh");
+      const std::string target = r.Choice(kick_node["target"], pf + ".target", "target", targets);
+      kick.thigh = target == "thigh";
+      if (!kick.thigh) planner::ParseTarget(target, &kick.target);
     }
     if (kick_node["timing"]) {
       planner::Timing timing = planner::Timing::kBezier;

@@ -180,6 +180,35 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   arena->CommandTrajectory(r, std::move(both));
 }
 
+namespace {
+
+// The low kick's target: the opponent's thigh (the link its knee hangs
+// from) nearest, across the attacker's forward direction, to the kicking sole.
+int ThighInLine(const robots::RobotModel& attacker, const robots::Kinematics& attacker_kin, planner::Side kicking,
+                const robots::RobotModel& opponent, const robots::Kinematics& opponent_kin,
+                const Eigen::Vector3d& forward) {
+  const Eigen::Vector3d lateral(-forward.y(), forward.x(), 0.0);
+  const double sole_y =
+      lateral.dot(attacker_kin.X_WL[static_cast<size_t>(attacker.limb(planner::LegOf(kicking)).tip_link)].translation());
+  int best = -1;
+  double best_offset = std::numeric_limits<double>::infinity();
+  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
+    for (int d : opponent.limb(leg).dofs) {
+      const robots::Joint& knee = opponent.dof_joint(d);
+      if (knee.name.find("KneePitch") == std::string::npos) continue;
+      const double offset =
+          std::abs(lateral.dot(opponent_kin.X_WL[static_cast<size_t>(knee.parent_link)].translation()) - sole_y);
+      if (offset < best_offset) {
+        best_offset = offset;
+        best = knee.parent_link;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 // The kick: the whole body moves (weight shift, chamber, strike, return), so
 // the plan covers every leg and arm dof.
 void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeRecord* record) {
@@ -192,9 +221,6 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
   kick.tick_s = arena->def().servo.tick_s;
   kick.max_step_deg = arena->def().servo.max_step_deg;
   kick.speed_limit_rad_s = arena->servo(r).limit_rad_s();
-  // The target's near face: its collision shapes' closest extent along the
-  // attacker's forward direction.
-  const int target_link = planner::TargetLink(opponent, action.kick.target);
   Eigen::Vector3d forward = me.X_WB.linear().col(0);
   forward.z() = 0;
   if (forward.norm() < 0.5) {  // the kicker is down (torso past 60 deg from upright)
@@ -203,6 +229,14 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
     return;
   }
   forward.normalize();
+  int target_link = planner::TargetLink(opponent, action.kick.target);
+  if (action.kick.thigh) {
+    kick = planner::LowKick(kick);
+    target_link = ThighInLine(model, me.kin, action.kick.kick.kicking, opponent, them.kin, forward);
+  }
+  record->target_link = target_link;
+  // The target's near face: its collision shapes' closest extent along the
+  // attacker's forward direction.
   double near = std::numeric_limits<double>::infinity();
   Eigen::Vector3d face = them.kin.X_WL[static_cast<size_t>(target_link)].translation();
   for (const robots::Shape& shape : opponent.link(target_link).collisions) {
@@ -266,7 +300,7 @@ void StrikeTracker::Start(const Action& action, arena::Arena* arena) {
       record.limb_id = action.kick.kick.kicking == planner::Side::kLeft ? robots::LimbId::kLLeg : robots::LimbId::kRLeg;
       record.target_id = action.kick.target;
       record.limb = robots::LimbName(record.limb_id);
-      record.target = planner::TargetName(record.target_id);
+      record.target = action.kick.thigh ? "thigh" : std::string(planner::TargetName(record.target_id));
       record.timing = planner::TimingName(action.kick.kick.fast_end ? planner::Timing::kBezier : planner::Timing::kNone);
       StartKick(action, arena, &record);
       break;
@@ -335,7 +369,7 @@ void StrikeTracker::Update(arena::Arena* arena_ptr) {
       s.hit_index = static_cast<int>(hits_seen_);
       s.impulse_sign = limb_strikes ? 1.0 : -1.0;
       s.struck_link = defender.link(theirs.link).name;
-      s.hit = theirs.link == planner::TargetLink(defender, target);
+      s.hit = theirs.link == (s.target_link >= 0 ? s.target_link : planner::TargetLink(defender, target));
       s.blocked = InLimb(defender, robots::LimbId::kLArm, theirs.link) ||
                   InLimb(defender, robots::LimbId::kRArm, theirs.link);
       s.t_contact_s = hit.t_start_s;

@@ -433,5 +433,41 @@ TEST(PlanKick, ReachesPastTheFaceWithinTheLimitOnOneFoot) {
   EXPECT_NE(far.message.find("cannot reach"), std::string::npos) << far.message;
 }
 
+// The knee folds before the thigh rises (a foot swung forward as the thigh
+// rises meets the opponent's shins), and the torso leans back for the
+// thigh's height; the low kick stands upright with the thigh at its angle.
+TEST(PlanKick, FoldsTheKneeFirstAndTheLowKickStaysUpright) {
+  const Eigen::VectorXd q = Pose("guard");
+  const Eigen::Isometry3d X_WB = testing::RedPose();
+  const Eigen::Vector3d face = X_WB * Eigen::Vector3d(0.22, 0.0, 0.0);
+  const KickDef def;
+  const KickPlan plan = PlanKick(Nao(), X_WB, q, face, def);
+  ASSERT_EQ(plan.status, StepStatus::kOk) << plan.message;
+  EXPECT_GT(plan.reach_past_face_m, def.min_penetration_m);
+  const int hip = Nao().FindDof("RHipPitch"), knee = Nao().FindDof("RKneePitch");
+  const auto tick = [&](double t_s) { return static_cast<size_t>(std::lround(t_s / def.tick_s)); };
+  const size_t chamber_end = tick(def.shift_s + def.chamber_s), fold_end = tick(def.shift_s + def.chamber_s + def.fold_s);
+  const auto& samples = plan.trajectory.samples;
+  ASSERT_GT(samples.size(), fold_end);
+  EXPECT_NEAR(samples[fold_end][knee], def.cocked_knee_rad, 1e-6);
+  EXPECT_NEAR(samples[fold_end][hip], samples[chamber_end][hip], 0.05);  // the thigh waits
+  // At the strike the thigh is at the hip's limit and the torso leans back.
+  const Eigen::Isometry3d& X_WB_strike = plan.X_WB[tick(plan.extend_end_s)];
+  const double pitch_back = std::atan2(-X_WB_strike.linear()(0, 2), X_WB_strike.linear()(2, 2));
+  EXPECT_NEAR(pitch_back, def.lean_back_rad, 0.02);
+  EXPECT_NEAR(samples[tick(plan.extend_end_s)][hip], Nao().dof_joint(hip).lower_rad, 0.03);
+
+  const KickDef low = LowKick(def);
+  const KickPlan low_plan = PlanKick(Nao(), X_WB, q, face, low);
+  ASSERT_EQ(low_plan.status, StepStatus::kOk) << low_plan.message;
+  const size_t low_strike = tick(low_plan.extend_end_s);
+  EXPECT_NEAR(low_plan.trajectory.samples[low_strike][hip], low.extended_hip_pitch_rad, 1e-9);
+  EXPECT_LT(std::acos(std::clamp(low_plan.X_WB[low_strike].linear()(2, 2), -1.0, 1.0)), 0.02);
+  for (size_t k = 1; k < low_plan.trajectory.samples.size(); ++k) {
+    EXPECT_LE((low_plan.trajectory.samples[k] - low_plan.trajectory.samples[k - 1]).cwiseAbs().maxCoeff(), kMaxStep_rad)
+        << k;
+  }
+}
+
 }  // namespace
 }  // namespace naobox::planner

@@ -35,12 +35,13 @@ constexpr double kGlancingTolerance = 0.40;
 // 0.017 N s with the numerics), held below a bound instead of compared.
 constexpr double kPushClosing_m_s = 0.1;
 constexpr double kPushImpact_n_s = 0.02;
-// A blow on a standing leg (the kick on the shin), between 10 and 50
+// A blow on a standing leg (the low kick on the thigh), between 10 and 50
 // iterations: a robot standing on both feet is a closed chain through the
 // floor, whose internal torques the solver leaves unconverged at 10
 // iterations; they set how close the struck leg's servos are to their torque
-// limits, and so how much of the leg the blow meets (measured: 0.119-0.124
-// N s at 10 iterations, 0.108 at 50; 3.6% across the steps at 10).
+// limits, and so how much of the leg the blow meets (measured on the shin,
+// before the kick reached the torso: 0.119-0.124 N s at 10 iterations, 0.108
+// at 50; low_kick.yaml on the thigh, by hand: 0.277-0.305 at 10, 0.304 at 50).
 constexpr double kStandingLegIterationsTolerance = 0.15;
 
 struct Numerics {

@@ -13,15 +13,11 @@ namespace naobox::scenarios {
 namespace {
 
 const std::string kStepStrike = std::string(NAOBOX_SOURCE_DIR) + "/scenarios/step_strike.yaml";
-const std::string kKick = std::string(NAOBOX_SOURCE_DIR) + "/scenarios/kick.yaml";
 
 // Stored expectations, measured on this build (Release, GCC 12, x86-64).
 constexpr double kStepStrikeImpulse_n_s = 0.1405;  // the impact impulse
 constexpr double kStepStrikeFistSpeed_m_s = 1.108;
 constexpr double kStepStrikeLimbMomentum_kg_m_s = 0.1836;
-constexpr double kKickImpulse_n_s = 0.1236;
-constexpr double kKickFootSpeed_m_s = 0.3460;
-constexpr double kKickLimbMomentum_kg_m_s = 0.1115;
 // The physics is bit-identical for one binary; the tolerance covers another
 // compiler or flags, whose 1e-15 differences grow through a 4.5 s whole-body
 // motion with a weight transfer (the impact impulse takes off a push measured
@@ -99,23 +95,7 @@ TEST(StepStrike, LandsStandsAndBeatsTheStationaryPunch) {
   EXPECT_GT(s.fist_speed_m_s, p.fist_speed_m_s);
 }
 
-TEST(Kick, PlansRunsAndTheKickerStands) {
-  // The kick reaches out at blue's torso; blue's shin is in the way (docs/results.md).
-  const Scenario scenario = LoadScenario(kKick);
-  Simulation sim(scenario);
-  ASSERT_TRUE(sim.RunToEnd().ok);
-  ASSERT_EQ(sim.strikes().size(), 1u);
-  const StrikeRecord& k = sim.strikes()[0];
-  EXPECT_TRUE(k.planned) << k.plan_status << ": " << k.note;
-  ASSERT_TRUE(k.contact);
-  EXPECT_EQ(k.limb, "RLeg");
-  EXPECT_EQ(k.struck_link, "l_tibia");  // blue's shin is in the way (docs/results.md)
-  EXPECT_NEAR(k.impact_impulse_W.norm(), kKickImpulse_n_s, kRegressionTolerance * kKickImpulse_n_s);
-  EXPECT_NEAR(k.fist_speed_m_s, kKickFootSpeed_m_s, kRegressionTolerance * kKickFootSpeed_m_s);
-  EXPECT_NEAR(k.limb_momentum_kg_m_s, kKickLimbMomentum_kg_m_s, kRegressionTolerance * kKickLimbMomentum_kg_m_s);
-  EXPECT_FALSE(sim.arena().stats(0).fell);
-  EXPECT_FALSE(sim.arena().stats(1).fell);
-}
+// The kicks: tests/scenarios/kick_test.cc.
 
 }  // namespace
 }  // namespace naobox::scenarios

@@ -4,6 +4,7 @@
 // it), solved by leg IK that keeps both soles flat and the stance foot fixed.
 #pragma once
 
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -191,39 +192,66 @@ std::vector<WalkStep> PlanWalk(const Eigen::Isometry3d& X_WLeftSole, const Eigen
 void AimStep(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WSole, const WalkStep& goal, StepDef* def);
 
 // The report's other attacking limb: weight on the stance leg, the other leg
-// (shin and foot) kicks the opponent's torso with the sole, then comes back.
+// (shin and foot) kicks the opponent with the sole, then comes back.
+//
+// The Nao's hip flexes to 88 degrees and its torso box starts 1 cm above
+// the hip, so a leg swung up from below meets the opponent's bent knees and
+// thighs before its torso. The torso kick leans the torso back (the hip's
+// range then raises the thigh above horizontal), folds the knee before the
+// thigh rises (the foot stays tucked behind the knee) and strikes by
+// unfolding the knee alone: the heel rises over the opponent's thighs and
+// meets the torso near the top of its arc (docs/results.md, "Kick").
 struct KickDef {
   Side kicking = Side::kRight;
   // Phases, in order (durations in s):
   double shift_s = 0.8;      // CoM over the stance foot; the arms open, clear of the knee
   double chamber_s = 0.5;    // the sole lifted chamber_height_m and forward chamber_forward_m
-  double chamber_height_m = 0.08;
+  double chamber_height_m = 0.03;
   double chamber_forward_m = 0.03;
+  // The knee folds to cocked_knee_rad, the ankle to cocked_ankle_rad, with
+  // the thigh where the chamber left it: rising with the knee open, the foot
+  // swings forward into the opponent's shins. 0: fold and raise together.
+  double fold_s = 0.4;
   double cock_s = 0.4;       // the thigh up to the extended hip angle, knee folded
-  double cocked_knee_rad = 1.9;
-  double cocked_ankle_rad = -0.6;
+  double cocked_knee_rad = 2.1;
+  double cocked_ankle_rad = -1.1;  // toes up: the foot tucked along the shin
   // The strike: a joint-space move from the cocked leg to the extended one
-  // (hip pitched to its limit, knee straight, this ankle angle: 0 puts the
-  // sole square to the shin), timed by curve B (fast_end) or A, held to the
-  // servo limit and stretched by extend_duration_scale. At 1 the hip motors
-  // (3 N m) cannot lift the leg that fast: the reaction pitches the torso
-  // forward and the leg never straightens.
+  // (hip at extended_hip_pitch_rad, knee straight, this ankle angle: 0 puts
+  // the sole square to the shin), timed by curve B (fast_end) or A, held to
+  // the servo limit and stretched by extend_duration_scale. The hip is
+  // already up, so the knee alone moves and the servos drive it at their
+  // limit (1); swung up together with the hip, the 3 N m hip motors could
+  // not lift the leg that fast.
   double extended_ankle_rad = 0.0;
+  // The thigh's angle in the strike; NaN: the hip pitch's limit (the leg as
+  // high as the hip allows, for the torso). A low kick sets it lower.
+  double extended_hip_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   bool fast_end = true;
-  double extend_duration_scale = 2.0;
+  double extend_duration_scale = 1.0;
   double hold_s = 0.2;                  // extended (an executor may cut it short: KickPlan::retract_start)
   double retract_duration_scale = 2.0;  // back to the cocked leg, then the chamber (curve A)
-  double lower_s = 0.5;                 // the sole back on the floor where it was
+  // The sole back on the floor where it was, the torso back upright: over
+  // 0.5 s the lean's return rocks the robot onto its toes and both soles
+  // lift; over 1 s the foot lands 2 cm inside its place and the stance foot
+  // slides 1 cm as the weight comes back; over 1.5 s, 4 mm (measured, CoM
+  // 2 cm inside the sole's edge).
+  double lower_s = 1.5;
   double unshift_s = 0.8;               // CoM back between the feet
-  // The plan is refused unless the extended sole passes the target's face by this.
+  // The plan is refused unless the extended foot (its collision shapes)
+  // passes the target's face by this.
   double min_penetration_m = 0.01;
   // In the air the kicking foot follows the hips this fraction of the way
   // towards the stance side (held where it stood, the leg would need more hip
   // and ankle roll than the Nao has; all the way, it would rub the stance leg).
   double airborne_follow = 0.6;
-  double lean_back_rad = 0.12;  // the torso leans back this much, for reach and balance
+  // The torso leans back this much (about its own y axis, from the chamber
+  // on): 0.35 rad lifts the thigh 17 degrees above horizontal at the hip's
+  // limit; 0.45 leaves the stance leg no solution with the CoM over its sole.
+  double lean_back_rad = 0.35;
   double com_margin_m = 0.005;  // CoM inside the stance sole by at least this
-  double com_inset_m = 0.02;    // CoM goal: this far inside the stance sole's inner edge
+  // CoM goal: this far inside the stance sole's inner edge (at 2 cm the
+  // stance foot slid 4 mm as the kicking foot came down; 3 cm, 2 mm).
+  double com_inset_m = 0.03;
   double tick_s = 0.02;
   double max_step_deg = 10.0;
   // Per model dof (rad/s), overriding max_step_deg / tick_s (empty: uniform).
@@ -243,7 +271,15 @@ struct KickPlan {
   double min_support_margin_m = 0.0;
   Eigen::Vector3d attack_direction_W = Eigen::Vector3d::UnitX();
   Eigen::Vector3d sole_goal_W = Eigen::Vector3d::Zero();
+  // How far the extended foot's collision shapes pass the target's face
+  // along attack_direction_W (the plan's reach; negative: short).
+  double reach_past_face_m = 0.0;
 };
+
+// The low kick (a scenario's `target: thigh`): `def` with the torso
+// upright and the thigh lower, so that the foot meets the opponent's thigh
+// at the top of its arc.
+KickDef LowKick(KickDef def);
 
 // Plans a kick at a target whose near face is at `face_W` (e.g. the front of
 // the opponent's torso box, world), from torso pose X_WB and configuration q0.

@@ -97,6 +97,9 @@ struct MoveAction {
 struct KickAction {
   planner::KickDef kick;          // kicking side, timing (fast_end)
   planner::Target target = planner::Target::kTorso;
+  // target: thigh, the low kick: at the opponent's thigh in line with the
+  // kicking leg, the leg lower (`target` is then unused).
+  bool thigh = false;
   bool retract = true;            // the leg back from the target as soon as the blow has landed
 };
 

@@ -24,6 +24,7 @@ struct StrikeRecord {
   std::string punch_kind;                     // "jab", "cross", "hook", "uppercut"; "" for a kick
   robots::LimbId limb_id = robots::LimbId::kRArm;
   planner::Target target_id = planner::Target::kHead;
+  int target_link = -1;  // the opponent's link that is the target; -1: target_id's (a kick's is set)
   bool planned = false;          // the planner produced a motion
   std::string plan_status;       // "reached target", "iteration cap", ...
   int waypoints = 0;             // raw planner waypoints
