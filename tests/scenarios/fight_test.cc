@@ -146,8 +146,8 @@ TEST(Fight, ABoxerJustOutOfReachStepsInWithAStrike) {
 
 // The two styles 0.6 m apart, both walking: each first walks half the way
 // to its band's middle (the swarmer's 0.25-0.30 m: 0.1625 m; the
-// counterpuncher's 0.27-0.36 m: 0.1425 m), so that they meet inside both
-// bands, each place within 1 cm of its plan, and the swarmer throws within
+// counterpuncher's 0.27-0.36 m: 0.1425 m), each place within 1 cm of its
+// plan; they meet 0.26 m apart, and the swarmer throws within
 // 6 s (measured: 3.5 s), when boxers that step 4 cm every 3 s are still
 // 0.44 m apart; neither goes down.
 Json FromAfarReport(const std::string& footwork) {
