@@ -842,6 +842,7 @@ KickPlan PlanKick(const robots::RobotModel& model, const Eigen::Isometry3d& X_WB
   if (!ok) return plan;
   plan.trajectory = robots::FullTrajectory(std::move(b.samples()), def.tick_s);
   plan.X_WB = std::move(b.X_WB());
+  plan.com_W = std::move(b.com());
   return plan;
 }
 

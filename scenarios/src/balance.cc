@@ -51,6 +51,16 @@ constexpr double kHipRoll_rad = 12.0 * kDegToRad;
 constexpr double kKneeExtension_rad = 30.0 * kDegToRad;
 constexpr double kBackCrouch_rad = 20.0 * kDegToRad;
 
+// The balance on the stance sole during a kick: a lean about the stance
+// ankle of kKickGain times the capture point's offset from the plan's CoM
+// (less the offset at the kick's first tick: the model's standing error)
+// over the CoM's height; at most kKickMaxLean_rad. Measured over jittered
+// seeds (docs/results.md, "Kick"): 0.3 lands all 24 with the kicker up;
+// 0.2 let 2 of 19 fall, 0.5 2 of 12, 0.7 8 of 12; an integral made it
+// worse (0.5/s with 0.5: 6 of 12 fell; 0.2/s with 0.3: 2 of 19).
+constexpr double kKickGain = 0.3;
+constexpr double kKickMaxLean_rad = 10.0 * kDegToRad;
+
 }  // namespace
 
 BalanceMeasure MeasureBalance(const arena::Arena& arena, int r) {
@@ -133,7 +143,74 @@ void BalanceController::LegsCommanded() {
   sole_start_W[1].reset();
 }
 
-void BalanceController::Tick(arena::Arena* arena, int r) {
+void BalanceController::KickTick(arena::Arena* arena, int r, const KickGuide& kick) {
+  const robots::RobotModel& model = arena->model(r);
+  const arena::RobotState& s = arena->state(r);
+  const Eigen::Matrix3d heading = arena->compiled()->start_heading(r);
+  const double tick_s = arena->def().servo.tick_s;
+  if (!in_kick) {
+    in_kick = true;
+    kick_error0.reset();
+  }
+  const double tilt = std::acos(std::clamp(s.X_WB.linear()(2, 2), -1.0, 1.0));
+  if (tilt >= kUprightTilt_rad) return;  // falling: the last goals stand
+  ++kick_ticks;
+
+  // The measured CoM and its velocity, and the plan's at this tick, about
+  // the stance sole's height.
+  const int sole = model.limb(planner::LegOf(kick.stance)).tip_link;
+  const Eigen::Vector3d sole_W = s.kin.X_WL[static_cast<size_t>(sole)].translation();
+  const Eigen::Vector3d com_W = robots::CenterOfMass(model, s.kin);
+  std::vector<int> links(model.links().size());
+  for (size_t i = 0; i < links.size(); ++i) links[i] = static_cast<int>(i);
+  const Eigen::Vector3d v_W =
+      robots::LinearMomentum(model, s.kin, links, s.v_WB, s.w_WB, s.qdot) / model.total_mass_kg();
+  const std::vector<Eigen::Vector3d>& plan_com = *kick.com_W;
+  const size_t i = kick.plan_sample;
+  const size_t next = std::min(i + 1, plan_com.size() - 1);
+  const size_t prev = i > 0 ? i - 1 : 0;
+  const Eigen::Vector3d plan_v_W =
+      (plan_com[next] - plan_com[prev]) / (std::max<double>(static_cast<double>(next - prev), 1.0) * tick_s);
+  const double h = std::max(com_W.z() - sole_W.z(), 0.05);
+  const double omega = std::sqrt(std::max(arena->def().physics.gravity_m_s2, 1e-3) / h);
+  // The capture point's offset from the plan's, in the start heading.
+  const Eigen::Vector3d error_W = (com_W - plan_com[i]) + (v_W - plan_v_W) / omega;
+  const Eigen::Vector2d e_raw = (heading.transpose() * error_W).head<2>();
+  if (kick_ticks == 1 || !kick_error0) kick_error0 = e_raw;
+  const Eigen::Vector2d e = e_raw - *kick_error0;
+
+  kick_max_capture_error_m = std::max(kick_max_capture_error_m, e.norm());
+
+  // A lean of a about the ankle moves the CoM by about h a: lean against
+  // the offset, a fraction kKickGain of the lean that would take it out.
+  const double lean_forward = std::clamp(-kKickGain * e.x() / h, -kKickMaxLean_rad, kKickMaxLean_rad);
+  const double lean_left = std::clamp(-kKickGain * e.y() / h, -kKickMaxLean_rad, kKickMaxLean_rad);
+  kick_max_lean_rad = std::max({kick_max_lean_rad, std::abs(lean_forward), std::abs(lean_left)});
+
+  // The stance leg: HipYawPitch, HipRoll, HipPitch, KneePitch, AnklePitch,
+  // AnkleRoll (docs/joints.md). The plan's goals at this tick, corrected.
+  const std::vector<int>& leg = model.limb(planner::LegOf(kick.stance)).dofs;
+  const robots::JointTrajectory& tr = *kick.trajectory;
+  auto planned = [&](int d) {
+    const auto column = std::find(tr.dofs.begin(), tr.dofs.end(), d) - tr.dofs.begin();
+    return tr.samples[kick.sample][column];
+  };
+  const std::vector<int> dofs = {leg[1], leg[2], leg[4], leg[5]};
+  Eigen::VectorXd goal(4);
+  goal[0] = planned(leg[1]) - lean_left;     // hip roll
+  goal[1] = planned(leg[2]) + lean_forward;  // hip pitch
+  goal[2] = planned(leg[4]) - lean_forward;  // ankle pitch
+  goal[3] = planned(leg[5]) + lean_left;     // ankle roll
+  arena->CommandJoints(r, dofs, goal);
+}
+
+void BalanceController::Tick(arena::Arena* arena, int r, const std::optional<KickGuide>& kick) {
+  if (kick) {
+    LegsCommanded();  // the standing balance takes over from where the kick ends
+    KickTick(arena, r, *kick);
+    return;
+  }
+  in_kick = false;
   const robots::RobotModel& model = arena->model(r);
   const arena::Servo& servo = arena->servo(r);
   const double t = arena->time_s();

@@ -21,6 +21,11 @@
 //   shortens the capture point's lead v / omega = v sqrt(z / g) (CoM height
 //   variation: Koolen et al., Humanoids 2016).
 //
+// - During a kick the support polygon is the stance sole alone: the stance
+//   ankle leans against the measured capture point's offset from the kick
+//   plan's CoM (the stance hip turned back by as much), on top of the
+//   plan's goals (KickTick).
+//
 // Every correction is a servo goal, so the servo layer holds it to each
 // joint's speed limit.
 #pragma once
@@ -29,6 +34,8 @@
 #include <optional>
 
 #include "naobox/arena/arena.h"
+#include "naobox/planner/whole_body.h"
+#include "naobox/robots/trajectory.h"
 
 namespace naobox::scenarios {
 
@@ -48,6 +55,17 @@ struct BalanceMeasure {
 };
 
 BalanceMeasure MeasureBalance(const arena::Arena& arena, int r);
+
+// A kick under way (StrikeTracker::ActiveKick): what the balance on the
+// stance foot corrects. Points into the strike tracker's motion, valid for
+// the tick it is asked at.
+struct KickGuide {
+  const robots::JointTrajectory* trajectory = nullptr;  // as commanded (the plan, or its retract's tail)
+  size_t sample = 0;                                    // of `trajectory` at this tick
+  size_t plan_sample = 0;                               // the same sample in the plan
+  const std::vector<Eigen::Vector3d>* com_W = nullptr;  // the plan's CoM at each of its ticks
+  planner::Side stance = planner::Side::kLeft;
+};
 
 // The controller of one robot, as a value (the simulation's snapshots copy it).
 struct BalanceController {
@@ -72,7 +90,19 @@ struct BalanceController {
 
   // One servo tick of robot r: commands the corrected leg goals, or, while
   // a leg action runs or the robot is down, nothing.
-  void Tick(arena::Arena* arena, int r);
+  //
+  // During a kick (`kick` given) it balances on the stance sole instead:
+  // the stance leg's ankle pitch and roll (the hip turned back by as much)
+  // follow the plan's goals plus a lean against the measured capture
+  // point's offset from the plan's CoM (docs/scenarios.md, "balance").
+  void Tick(arena::Arena* arena, int r, const std::optional<KickGuide>& kick = std::nullopt);
+  // During a kick: what it saw (report.json's robots.*.balance.kick_*).
+  bool in_kick = false;
+  std::optional<Eigen::Vector2d> kick_error0;  // the offset at the kick's start
+  long long kick_ticks = 0;
+  double kick_max_lean_rad = 0.0;
+  double kick_max_capture_error_m = 0.0;
+  void KickTick(arena::Arena* arena, int r, const KickGuide& kick);
   // A leg action (or a pose with legs) was just commanded: drop the nominal.
   void LegsCommanded();
 };

@@ -636,7 +636,9 @@ arena::StepStatus Simulation::Step() {
     for (int r = 0; r < 2; ++r) {
       // A get-up holds the legs: the balance takes them over when it ends.
       if (getting_up[r]) m.balance[r].LegsCommanded();
-      if (m.scenario.robots[r].balance && !getting_up[r]) m.balance[r].Tick(m.arena.get(), r);
+      if (m.scenario.robots[r].balance && !getting_up[r]) {
+        m.balance[r].Tick(m.arena.get(), r, m.strikes.ActiveKick(r, *m.arena, m.arena->time_s()));
+      }
     }
   }
   const arena::StepStatus status = m.arena->Step();
@@ -769,7 +771,10 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
                        {"min_com_margin_m", ran ? Json(b.min_com_margin_m) : Json(nullptr)},
                        {"final_com_margin_m", ran ? Json(b.final_com_margin_m) : Json(nullptr)},
                        {"min_capture_margin_m", ran ? Json(b.min_capture_margin_m) : Json(nullptr)},
-                       {"max_sole_drift_m", b.max_sole_drift_m}};
+                       {"max_sole_drift_m", b.max_sole_drift_m},
+                       {"kick_ticks", b.kick_ticks},
+                       {"kick_max_lean_deg", b.kick_max_lean_rad / kDegToRad},
+                       {"kick_max_capture_error_m", b.kick_max_capture_error_m}};
     }
     robots_json[kRobotNames[r]] = rj;
   }

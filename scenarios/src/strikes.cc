@@ -257,6 +257,10 @@ void StrikeTracker::StartKick(const Action& action, arena::Arena* arena, StrikeR
   robots::JointTrajectory trajectory = plan.trajectory;
   trajectory.t_start_s = NextTick(arena->time_s(), kick.tick_s);
   motions_.back() = {trajectory, action.kick.retract ? plan.retract_start : trajectory.samples.size(), false};
+  motions_.back().kick = true;
+  motions_.back().com_W = plan.com_W;
+  motions_.back().stance = planner::Other(action.kick.kick.kicking);
+  motions_.back().commanded = trajectory;
   record->planned = true;
   record->t_start_s = trajectory.t_start_s;
   record->trajectory_ticks = static_cast<int>(trajectory.samples.size());
@@ -335,7 +339,36 @@ void StrikeTracker::Retract(size_t strike, arena::Arena* arena) {
   // Not once the trajectory has passed that sample by itself.
   if (t0 >= tr.t_start_s + static_cast<double>(nearest) * tr.tick_s) return;
   records_[strike].retract_at_s = t0;
+  if (motion.kick) {
+    motion.commanded = robots::Tail(tr, nearest, t0);
+    motion.commanded_from = nearest;
+  }
   arena->CommandTrajectory(records_[strike].robot, robots::Tail(tr, nearest, t0));
+}
+
+std::optional<KickGuide> StrikeTracker::ActiveKick(int robot, const arena::Arena& arena, double t_s) const {
+  for (size_t i = records_.size(); i-- > 0;) {
+    if (records_[i].robot != robot) continue;
+    const Motion& motion = motions_[i];
+    if (!motion.kick || motion.commanded.samples.empty()) return std::nullopt;
+    const robots::JointTrajectory& tr = motion.commanded;
+    const double k = std::round((t_s - tr.t_start_s) / tr.tick_s);
+    if (k < 0 || k >= static_cast<double>(tr.samples.size())) return std::nullopt;
+    // A later command of the kicking leg (a pose) ends it.
+    const robots::RobotModel& model = arena.model(robot);
+    for (int d : model.limb(planner::LegOf(planner::Other(motion.stance))).dofs) {
+      if (!arena.servo(robot).DofOnTrajectory(d, t_s)) return std::nullopt;
+    }
+    KickGuide g;
+    g.trajectory = &tr;
+    g.sample = static_cast<size_t>(k);
+    g.plan_sample = motion.commanded_from + g.sample;
+    g.com_W = &motion.com_W;
+    g.stance = motion.stance;
+    if (g.plan_sample >= motion.com_W.size()) return std::nullopt;
+    return g;
+  }
+  return std::nullopt;
 }
 
 void StrikeTracker::Update(arena::Arena* arena_ptr) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "naobox/arena/arena.h"
+#include "balance.h"
 #include "naobox/planner/punch.h"
 #include "naobox/planner/whole_body.h"
 #include "naobox/scenarios/scenario.h"
@@ -51,6 +52,9 @@ class StrikeTracker {
   // counting contacts.
   void Interrupt(int robot, double t_s);
   const std::vector<StrikeRecord>& records() const { return records_; }
+  // The kick of `robot` under way at the servo tick t_s (its latest motion,
+  // its kicking leg still on the commanded trajectory), or none.
+  std::optional<KickGuide> ActiveKick(int robot, const arena::Arena& arena, double t_s) const;
 
  private:
   void StartStepStrike(const Action& action, arena::Arena* arena, StrikeRecord* record);
@@ -60,9 +64,20 @@ class StrikeTracker {
   // What a strike needs to cut its motion short: the commanded trajectory
   // of its striking limb and where that trajectory's retract starts.
   struct Motion {
+    Motion() = default;
+    Motion(robots::JointTrajectory t, size_t retract, bool retracted_already)
+        : trajectory(std::move(t)), retract_start(retract), retracted(retracted_already) {}
     robots::JointTrajectory trajectory;
     size_t retract_start = 0;  // samples.size(): no retract
     bool retracted = false;
+    // A kick's: the plan's CoM at each tick, the stance side, and the
+    // trajectory last commanded (the plan, or from sample `commanded_from`
+    // of it on, its retract's tail).
+    bool kick = false;
+    std::vector<Eigen::Vector3d> com_W;
+    planner::Side stance = planner::Side::kLeft;
+    robots::JointTrajectory commanded;
+    size_t commanded_from = 0;
   };
   std::vector<StrikeRecord> records_;
   std::vector<Motion> motions_;  // parallel to records_

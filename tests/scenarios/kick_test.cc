@@ -3,6 +3,8 @@
 // on blue's thigh in line with the kicking leg. Each time the stance sole
 // stays flat and in place, the kicker stands 2 s after the blow and ends on
 // both flat soles, upright, and every joint stays within the servo limit.
+// A jittered start that the open-loop kick misses and falls from lands on
+// the torso, the kicker up, with the balance on the stance foot.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "naobox/planner/whole_body.h"
 #include "naobox/robots/kinematics.h"
@@ -61,6 +64,11 @@ constexpr double kTiltAfter_deg = 8.0;
 constexpr double kFinalTilt_deg = 1.0;
 // A servo-driven joint may run 2% past its own limit (report servo.within_limit).
 constexpr double kServoLimitSlack = 1.02;
+// The jittered kick with the balance on: the torso well short of a fall
+// (60 degrees; measured 25), the balance on the stance foot for most of the
+// 2.7 s kick (at 50 ticks a second).
+constexpr double kJitterMaxTilt_deg = 40.0;
+constexpr long long kJitterMinKickTicks = 100;
 
 double TiltDeg(const Eigen::Isometry3d& X_WB) {
   return std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
@@ -146,6 +154,78 @@ TEST(Kick, PlansRunsAndTheKickerStands) {
 TEST(Kick, TheLowKickLandsOnTheThighInLine) {
   // Red's right leg faces blue's left: the low kick lands on blue's l_thigh.
   CheckKick(kLowKick, "thigh", kThighKick);
+}
+
+// A jittered start (start_jitter: 5 mm and 0.5 degrees, seed 9) that the
+// open-loop kick misses: the kicker sways past 60 degrees (falls) and the
+// foot drops onto blue's thigh. With robots.red.balance the stance foot's
+// balance lands it on the torso and the kicker stays up.
+std::string JitteredKick(bool balance) {
+  return std::string("name: kick_jitter_9\nduration_s: 4.0\nseed: 9\n"
+                     "start_jitter: {distance_m: 0.005, joints_deg: 0.5}\n"
+                     "robots:\n  distance_m: 0.34\n  red: {pose: guard") +
+         (balance ? ", balance: true" : "") +
+         "}\n  blue: {pose: guard}\n"
+         "actions:\n  - at_s: 0.2\n    robot: red\n    kick: {limb: RLeg, target: torso, timing: bezier}\n";
+}
+
+struct JitterRun {
+  std::string struck_link;
+  bool hit = false, fell = false;
+  double impact_n_s = 0.0, max_tilt_deg = 0.0, max_speed_ratio = 0.0;
+  double kick_max_lean_deg = 0.0;
+  long long kick_ticks = 0;
+};
+
+JitterRun RunJittered(bool balance) {
+  Simulation sim(ParseScenario(JitteredKick(balance), kKick));
+  while (!sim.done()) {
+    if (!sim.Step().ok) break;
+  }
+  JitterRun run;
+  EXPECT_EQ(sim.strikes().size(), 1u);
+  if (sim.strikes().empty()) return run;
+  const StrikeRecord& k = sim.strikes()[0];
+  run.struck_link = k.struck_link;
+  run.hit = k.hit;
+  run.impact_n_s = k.impact_impulse_W.norm();
+  run.fell = sim.arena().stats(0).fell;
+  run.max_tilt_deg = sim.arena().stats(0).max_tilt_rad * 180.0 / M_PI;
+  run.max_speed_ratio = std::max(sim.arena().stats(0).max_speed_ratio, sim.arena().stats(1).max_speed_ratio);
+  if (balance) {
+    const nlohmann::json report = nlohmann::json::parse(sim.ReportJson());
+    run.kick_ticks = report["robots"]["red"]["balance"]["kick_ticks"].get<long long>();
+    run.kick_max_lean_deg = report["robots"]["red"]["balance"]["kick_max_lean_deg"].get<double>();
+  }
+  std::printf("seed 9, balance %s: %s (hit %d) impact %.4f N s, red fell %d, max tilt %.1f deg, "
+              "kick ticks %lld, max lean %.2f deg, max speed ratio %.4f\n",
+              balance ? "on" : "off", run.struck_link.c_str(), run.hit, run.impact_n_s, run.fell, run.max_tilt_deg,
+              run.kick_ticks, run.kick_max_lean_deg, run.max_speed_ratio);
+  return run;
+}
+
+TEST(Kick, OpenLoopAJitteredStartFallsAndMisses) {
+  // Measured: r_thigh, red falls (max tilt 112 degrees).
+  const JitterRun off = RunJittered(false);
+  EXPECT_NE(off.struck_link, "torso");
+  EXPECT_TRUE(off.fell);
+  EXPECT_GT(off.max_tilt_deg, 60.0);
+}
+
+TEST(Kick, TheStanceFootBalanceLandsAJitteredStartAndStands) {
+  // Measured: torso, 0.4 N s, red up (max tilt 25 degrees, the kick's own
+  // 20-degree lean back and its sway); the balance ran on one foot for the
+  // whole kick. Tolerances: the impact within the torso kick's regression
+  // band of a blow, the tilt well short of a fall (60 degrees).
+  const JitterRun on = RunJittered(true);
+  EXPECT_EQ(on.struck_link, "torso");
+  EXPECT_TRUE(on.hit);
+  EXPECT_FALSE(on.fell);
+  EXPECT_LT(on.max_tilt_deg, kJitterMaxTilt_deg);
+  EXPECT_GT(on.impact_n_s, kMinImpact_n_s);
+  EXPECT_GT(on.kick_ticks, kJitterMinKickTicks);
+  EXPECT_LE(on.kick_max_lean_deg, 10.0 + 1e-9);
+  EXPECT_LE(on.max_speed_ratio, kServoLimitSlack);
 }
 
 }  // namespace

@@ -263,6 +263,7 @@ struct KickPlan {
   std::string message;
   robots::JointTrajectory trajectory;    // every dof at each tick
   std::vector<Eigen::Isometry3d> X_WB;   // predicted torso pose at each tick
+  std::vector<Eigen::Vector3d> com_W;    // predicted CoM at each tick (the stance sole planted)
   double extend_start_s = 0.0, extend_end_s = 0.0;  // relative to the plan's start
   // The first sample of the leg's return (after the hold): an executor that
   // sees the blow land can resume from the return sample nearest to where
