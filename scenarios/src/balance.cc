@@ -61,6 +61,13 @@ constexpr double kBackCrouch_rad = 20.0 * kDegToRad;
 constexpr double kKickGain = 0.3;
 constexpr double kKickMaxLean_rad = 10.0 * kDegToRad;
 
+// The CoM's velocity: sum m v of every link over the mass.
+Eigen::Vector3d ComVelocity(const robots::RobotModel& model, const arena::RobotState& s) {
+  std::vector<int> links(model.links().size());
+  for (size_t i = 0; i < links.size(); ++i) links[i] = static_cast<int>(i);
+  return robots::LinearMomentum(model, s.kin, links, s.v_WB, s.w_WB, s.qdot) / model.total_mass_kg();
+}
+
 }  // namespace
 
 BalanceMeasure MeasureBalance(const arena::Arena& arena, int r) {
@@ -113,12 +120,9 @@ BalanceMeasure MeasureBalance(const arena::Arena& arena, int r) {
   m.right_m = lo.y() - centre_h.y();
   m.left_m = hi.y() - centre_h.y();
 
-  // The CoM and its velocity (sum m v of every link over the mass).
+  // The CoM and its velocity.
   const Eigen::Vector3d com_W = robots::CenterOfMass(model, s.kin);
-  std::vector<int> links(model.links().size());
-  for (size_t i = 0; i < links.size(); ++i) links[i] = static_cast<int>(i);
-  const Eigen::Vector3d v_W =
-      robots::LinearMomentum(model, s.kin, links, s.v_WB, s.w_WB, s.qdot) / model.total_mass_kg();
+  const Eigen::Vector3d v_W = ComVelocity(model, s);
   m.com_height_m = com_W.z() - 0.5 * (m.sole_W[0].z() + m.sole_W[1].z());
   const Eigen::Vector3d com_h = heading.transpose() * com_W;
   m.com_m = com_h.head<2>() - centre_h;
@@ -161,10 +165,7 @@ void BalanceController::KickTick(arena::Arena* arena, int r, const KickGuide& ki
   const int sole = model.limb(planner::LegOf(kick.stance)).tip_link;
   const Eigen::Vector3d sole_W = s.kin.X_WL[static_cast<size_t>(sole)].translation();
   const Eigen::Vector3d com_W = robots::CenterOfMass(model, s.kin);
-  std::vector<int> links(model.links().size());
-  for (size_t i = 0; i < links.size(); ++i) links[i] = static_cast<int>(i);
-  const Eigen::Vector3d v_W =
-      robots::LinearMomentum(model, s.kin, links, s.v_WB, s.w_WB, s.qdot) / model.total_mass_kg();
+  const Eigen::Vector3d v_W = ComVelocity(model, s);
   const std::vector<Eigen::Vector3d>& plan_com = *kick.com_W;
   const size_t i = kick.plan_sample;
   const size_t next = std::min(i + 1, plan_com.size() - 1);

@@ -10,6 +10,7 @@
 
 #include "naobox/robots/kinematics.h"
 #include "naobox/robots/poses.h"
+#include "moves.h"
 #include "strikes.h"
 
 namespace naobox::scenarios {
@@ -41,8 +42,12 @@ void Set(const robots::RobotModel& model, std::string_view joint, double deg, Ei
     set_one(std::string(joint), deg);
     return;
   }
-  set_one("L" + std::string(joint), deg);
-  set_one("R" + std::string(joint), Mirrored(joint) ? -deg : deg);
+  // Appended rather than "L" + name: GCC 12 warns falsely (-Wrestrict) on that.
+  std::string left = "L", right = "R";
+  left += joint;
+  right += joint;
+  set_one(left, deg);
+  set_one(right, Mirrored(joint) ? -deg : deg);
 }
 
 // The guard pose (robots/poses.cc), every joint: where both get-ups end.
@@ -143,10 +148,6 @@ std::vector<GetUpKeyframe> Build(const robots::RobotModel& model, const std::vec
 
 double TorsoTilt(const Eigen::Isometry3d& X_WB) { return std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)); }
 
-const Eigen::Isometry3d& Sole(const arena::Arena& arena, int r, robots::LimbId leg) {
-  return arena.state(r).kin.X_WL[static_cast<size_t>(arena.model(r).limb(leg).tip_link)];
-}
-
 // Robot r's floor contacts this step: on its feet (each sole and the links
 // merged with it through fixed joints, one rigid body in the physics, as
 // the referee's), and elsewhere.
@@ -214,8 +215,8 @@ bool Standing(const arena::Arena& arena, int r) {
   const arena::RobotState& s = arena.state(r);
   if (TorsoTilt(s.X_WB) > kStandTilt_rad) return false;
   if (s.X_WB.translation().z() < kStandHeightShare * arena.stats(r).start_torso_height_m) return false;
-  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    const Eigen::Isometry3d& sole = Sole(arena, r, leg);
+  for (planner::Side side : {planner::Side::kLeft, planner::Side::kRight}) {
+    const Eigen::Isometry3d& sole = SolePose(arena, r, side);
     if (sole.translation().z() > kSoleHeight_m || TorsoTilt(sole) > kSoleTilt_rad) return false;
   }
   return FloorContacts(arena, r).others == 0;
@@ -255,9 +256,7 @@ GetUpRecord StartGetUp(arena::Arena* arena, int r, std::optional<GetUpSide> side
   // The goals move on from where the servo's are (what its setpoints move from).
   record.last_goal = arena->servo(r).goal();
   // Nothing else drives the joints meanwhile: the get-up's goals from its first tick.
-  std::vector<int> all(static_cast<size_t>(model.num_dofs()));
-  for (int d = 0; d < model.num_dofs(); ++d) all[static_cast<size_t>(d)] = d;
-  arena->CommandJoints(r, all, record.last_goal);
+  arena->CommandPose(r, record.last_goal);
   return record;
 }
 
@@ -286,8 +285,7 @@ void TickGetUp(arena::Arena* arena, GetUpRecord* g) {
     const FloorTouch touch = FloorContacts(*arena, r);
     if (touch.feet > 0 && touch.others == 0) {
       const Eigen::Vector3d com = robots::CenterOfMass(model, s.kin);
-      const Eigen::Vector3d mid = 0.5 * (Sole(*arena, r, robots::LimbId::kLLeg).translation() +
-                                         Sole(*arena, r, robots::LimbId::kRLeg).translation());
+      const Eigen::Vector3d mid = SoleMidpoint(*arena, r);
       Eigen::Vector3d forward = arena->compiled()->start_heading(r).col(0);
       // The heading now: the torso's forward axis on the floor (it may have turned).
       Eigen::Vector3d x = s.X_WB.linear().col(0);
@@ -315,9 +313,7 @@ void TickGetUp(arena::Arena* arena, GetUpRecord* g) {
     goal[d] = g->last_goal[d] + change;
   }
   robots::ApplyMimic(model, &goal);
-  std::vector<int> all(static_cast<size_t>(model.num_dofs()));
-  for (int d = 0; d < model.num_dofs(); ++d) all[static_cast<size_t>(d)] = d;
-  arena->CommandJoints(r, all, goal);
+  arena->CommandPose(r, goal);
   g->last_goal = goal;
 }
 
@@ -354,8 +350,8 @@ void UpdateGetUp(const arena::Arena& arena, GetUpRecord* g) {
   if (t + 1e-9 < g->judged_at_s) return;
   g->final_tilt_deg = TorsoTilt(s.X_WB) / kDeg;
   g->final_torso_height_m = s.X_WB.translation().z();
-  g->sole_W[0] = Sole(arena, r, robots::LimbId::kLLeg).translation();
-  g->sole_W[1] = Sole(arena, r, robots::LimbId::kRLeg).translation();
+  g->sole_W[0] = SolePose(arena, r, planner::Side::kLeft).translation();
+  g->sole_W[1] = SolePose(arena, r, planner::Side::kRight).translation();
   // Up: standing without a break for the last kGetUpHold_s at least.
   g->status = g->up_at_s && t - *g->up_at_s >= kGetUpHold_s - 1e-9 ? "up" : "failed";
   if (g->status == "failed") g->up_at_s.reset();

@@ -2,16 +2,23 @@
 
 namespace naobox::scenarios {
 
+const Eigen::Isometry3d& SolePose(const arena::Arena& arena, int robot, planner::Side side) {
+  const int sole = arena.model(robot).limb(planner::LegOf(side)).tip_link;
+  return arena.state(robot).kin.X_WL[static_cast<size_t>(sole)];
+}
+
+Eigen::Vector3d SoleMidpoint(const arena::Arena& arena, int robot) {
+  return 0.5 * (SolePose(arena, robot, planner::Side::kLeft).translation() +
+                SolePose(arena, robot, planner::Side::kRight).translation());
+}
+
 MoveFootsteps PlanMoveFootsteps(const arena::Arena& arena, int robot, const planner::WalkDef& walk) {
   MoveFootsteps out;
   Eigen::Vector3d forward = arena.state(robot).X_WB.linear().col(0);
   forward.z() = 0.0;
   if (forward.norm() > 1e-6) out.forward_W = forward.normalized();
-  const robots::RobotModel& model = arena.model(robot);
-  const auto sole = [&](planner::Side side) -> const Eigen::Isometry3d& {
-    return arena.state(robot).kin.X_WL[static_cast<size_t>(model.limb(planner::LegOf(side)).tip_link)];
-  };
-  out.footsteps = planner::PlanWalk(sole(planner::Side::kLeft), sole(planner::Side::kRight), out.forward_W, walk);
+  out.footsteps = planner::PlanWalk(SolePose(arena, robot, planner::Side::kLeft),
+                                    SolePose(arena, robot, planner::Side::kRight), out.forward_W, walk);
   return out;
 }
 

@@ -13,6 +13,10 @@
 
 namespace naobox::scenarios {
 
+// A robot's sole frame (world), and its place: the midpoint of its soles.
+const Eigen::Isometry3d& SolePose(const arena::Arena& arena, int robot, planner::Side side);
+Eigen::Vector3d SoleMidpoint(const arena::Arena& arena, int robot);
+
 struct MoveFootsteps {
   // The torso's heading on the floor, in which the move's forward_m and
   // left_m are taken; +x when the torso is level with the floor's vertical

@@ -316,14 +316,6 @@ bool Simulation::Impl::StartStep(int r, double at_s, planner::StepDef def, int m
 }
 
 namespace {
-const Eigen::Isometry3d& SolePose(const arena::Arena& arena, int r, planner::Side side) {
-  const int sole = arena.model(r).limb(planner::LegOf(side)).tip_link;
-  return arena.state(r).kin.X_WL[static_cast<size_t>(sole)];
-}
-Eigen::Vector3d SoleMidpoint(const arena::Arena& arena, int r) {
-  return 0.5 * (SolePose(arena, r, planner::Side::kLeft).translation() +
-                SolePose(arena, r, planner::Side::kRight).translation());
-}
 // The torso's heading about the vertical (rad): its x axis on the floor.
 double Heading(const Eigen::Isometry3d& X_WB) { return std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0)); }
 }  // namespace
