@@ -60,6 +60,12 @@ constexpr double kBackCrouch_rad = 20.0 * kDegToRad;
 // worse (0.5/s with 0.5: 6 of 12 fell; 0.2/s with 0.3: 2 of 19).
 constexpr double kKickGain = 0.3;
 constexpr double kKickMaxLean_rad = 10.0 * kDegToRad;
+// The same under a step or walk, both legs leaning, forward and sideways.
+// Measured (docs/scenarios.md, "balance"): shoves of 1-2 N s at 12 moments
+// of a walk, 144 runs: 25 fell open loop, 22 at 0.3 both ways, 14-15 at
+// 0.3 and 0.6, 16 at 0.3 and 0.9 (the walk ending 2-5 cm from its place).
+constexpr double kStepGainForward = 0.3;
+constexpr double kStepGainSide = 0.6;
 
 // The CoM's velocity: sum m v of every link over the mass.
 Eigen::Vector3d ComVelocity(const robots::RobotModel& model, const arena::RobotState& s) {
@@ -140,81 +146,142 @@ BalanceMeasure MeasureBalance(const arena::Arena& arena, int r) {
   return m;
 }
 
-void BalanceController::LegsCommanded() {
+void BalanceController::DropNominal() {
   nominal.reset();
   // The soles may move now: drift counts from where they stand next.
   sole_start_W[0].reset();
   sole_start_W[1].reset();
 }
 
-void BalanceController::KickTick(arena::Arena* arena, int r, const KickGuide& kick) {
+void BalanceController::LegsCommanded() {
+  DropNominal();
+  followed.reset();
+}
+
+void BalanceController::FollowLegs(FollowedLegs motion) {
+  followed = std::move(motion);
+  in_motion = false;  // a new plan: its own offset at its first tick
+}
+
+void BalanceController::GuidedTick(arena::Arena* arena, int r, const LegGuide& guide) {
   const robots::RobotModel& model = arena->model(r);
   const arena::RobotState& s = arena->state(r);
   const Eigen::Matrix3d heading = arena->compiled()->start_heading(r);
   const double tick_s = arena->def().servo.tick_s;
-  if (!in_kick) {
-    in_kick = true;
-    kick_error0.reset();
+  const bool kick = guide.stance.has_value();
+  if (!in_motion) {
+    in_motion = true;
+    motion_error0.reset();
+    lean_forward_now_rad = lean_left_now_rad = 0.0;
   }
   const double tilt = std::acos(std::clamp(s.X_WB.linear()(2, 2), -1.0, 1.0));
   if (tilt >= kUprightTilt_rad) return;  // falling: the last goals stand
-  ++kick_ticks;
+  long long& motion_ticks = kick ? kick_ticks : step_ticks;
+  ++motion_ticks;
 
-  // The measured CoM and its velocity, and the plan's at this tick, about
-  // the stance sole's height.
-  const int sole = model.limb(planner::LegOf(kick.stance)).tip_link;
-  const Eigen::Vector3d sole_W = s.kin.X_WL[static_cast<size_t>(sole)].translation();
+  // The legs it corrects, and the soles the CoM's height is taken over: a
+  // kick's stance leg, or both.
+  std::vector<robots::LimbId> legs;
+  if (kick) {
+    legs = {planner::LegOf(*guide.stance)};
+  } else {
+    legs = {robots::LimbId::kLLeg, robots::LimbId::kRLeg};
+  }
+  double sole_z = 0.0;
+  for (robots::LimbId leg : legs) {
+    sole_z += s.kin.X_WL[static_cast<size_t>(model.limb(leg).tip_link)].translation().z();
+  }
+  sole_z /= static_cast<double>(legs.size());
+
+  // The measured CoM and its velocity, and the plan's at this tick.
   const Eigen::Vector3d com_W = robots::CenterOfMass(model, s.kin);
   const Eigen::Vector3d v_W = ComVelocity(model, s);
-  const std::vector<Eigen::Vector3d>& plan_com = *kick.com_W;
-  const size_t i = kick.plan_sample;
+  const std::vector<Eigen::Vector3d>& plan_com = *guide.com_W;
+  // Under a step or walk the plan's sample a tick before this one: the
+  // servos reach a goal about a tick after it is commanded (the CoM ran
+  // 1.9 mm, 17 ms, behind a quasi-static step's plan), and against the
+  // plan's own tick the lag read as an offset at every change of speed.
+  const size_t i = kick || guide.plan_sample == 0 ? guide.plan_sample : guide.plan_sample - 1;
   const size_t next = std::min(i + 1, plan_com.size() - 1);
   const size_t prev = i > 0 ? i - 1 : 0;
   const Eigen::Vector3d plan_v_W =
       (plan_com[next] - plan_com[prev]) / (std::max<double>(static_cast<double>(next - prev), 1.0) * tick_s);
-  const double h = std::max(com_W.z() - sole_W.z(), 0.05);
+  const double h = std::max(com_W.z() - sole_z, 0.05);
   const double omega = std::sqrt(std::max(arena->def().physics.gravity_m_s2, 1e-3) / h);
   // The capture point's offset from the plan's, in the start heading.
   const Eigen::Vector3d error_W = (com_W - plan_com[i]) + (v_W - plan_v_W) / omega;
   const Eigen::Vector2d e_raw = (heading.transpose() * error_W).head<2>();
-  if (kick_ticks == 1 || !kick_error0) kick_error0 = e_raw;
-  const Eigen::Vector2d e = e_raw - *kick_error0;
-
-  kick_max_capture_error_m = std::max(kick_max_capture_error_m, e.norm());
+  if (motion_ticks == 1 || !motion_error0) motion_error0 = e_raw;
+  const Eigen::Vector2d e = e_raw - *motion_error0;
+  double& max_error = kick ? kick_max_capture_error_m : step_max_capture_error_m;
+  max_error = std::max(max_error, e.norm());
 
   // A lean of a about the ankle moves the CoM by about h a: lean against
   // the offset, a fraction kKickGain of the lean that would take it out.
-  const double lean_forward = std::clamp(-kKickGain * e.x() / h, -kKickMaxLean_rad, kKickMaxLean_rad);
-  const double lean_left = std::clamp(-kKickGain * e.y() / h, -kKickMaxLean_rad, kKickMaxLean_rad);
-  kick_max_lean_rad = std::max({kick_max_lean_rad, std::abs(lean_forward), std::abs(lean_left)});
+  const double gain_forward = kick ? kKickGain : kStepGainForward;
+  const double gain_left = kick ? kKickGain : kStepGainSide;
+  double lean_forward = std::clamp(-gain_forward * e.x() / h, -kKickMaxLean_rad, kKickMaxLean_rad);
+  double lean_left = std::clamp(-gain_left * e.y() / h, -kKickMaxLean_rad, kKickMaxLean_rad);
+  if (guide.plan_sample >= guide.hold_from && guide.plan_sample < guide.hold_to) {
+    lean_forward = lean_forward_now_rad;
+    lean_left = lean_left_now_rad;
+  }
+  lean_forward_now_rad = lean_forward;
+  lean_left_now_rad = lean_left;
+  double& max_lean = kick ? kick_max_lean_rad : step_max_lean_rad;
+  max_lean = std::max({max_lean, std::abs(lean_forward), std::abs(lean_left)});
 
-  // The stance leg: HipYawPitch, HipRoll, HipPitch, KneePitch, AnklePitch,
+  // Each leg: HipYawPitch, HipRoll, HipPitch, KneePitch, AnklePitch,
   // AnkleRoll (docs/joints.md). The plan's goals at this tick, corrected.
-  const std::vector<int>& leg = model.limb(planner::LegOf(kick.stance)).dofs;
-  const robots::JointTrajectory& tr = *kick.trajectory;
+  const robots::JointTrajectory& tr = *guide.trajectory;
   auto planned = [&](int d) {
     const auto column = std::find(tr.dofs.begin(), tr.dofs.end(), d) - tr.dofs.begin();
-    return tr.samples[kick.sample][column];
+    return tr.samples[guide.sample][column];
   };
-  const std::vector<int> dofs = {leg[1], leg[2], leg[4], leg[5]};
-  Eigen::VectorXd goal(4);
-  goal[0] = planned(leg[1]) - lean_left;     // hip roll
-  goal[1] = planned(leg[2]) + lean_forward;  // hip pitch
-  goal[2] = planned(leg[4]) - lean_forward;  // ankle pitch
-  goal[3] = planned(leg[5]) + lean_left;     // ankle roll
+  std::vector<int> dofs;
+  Eigen::VectorXd goal(static_cast<Eigen::Index>(4 * legs.size()));
+  for (robots::LimbId limb : legs) {
+    const std::vector<int>& leg = model.limb(limb).dofs;
+    const Eigen::Index k = static_cast<Eigen::Index>(dofs.size());
+    dofs.insert(dofs.end(), {leg[1], leg[2], leg[4], leg[5]});
+    goal[k + 0] = planned(leg[1]) - lean_left;     // hip roll
+    goal[k + 1] = planned(leg[2]) + lean_forward;  // hip pitch
+    goal[k + 2] = planned(leg[4]) - lean_forward;  // ankle pitch
+    goal[k + 3] = planned(leg[5]) + lean_left;     // ankle roll
+  }
   arena->CommandJoints(r, dofs, goal);
 }
 
-void BalanceController::Tick(arena::Arena* arena, int r, const std::optional<KickGuide>& kick) {
+void BalanceController::Tick(arena::Arena* arena, int r, const std::optional<LegGuide>& kick) {
   if (kick) {
+    if (followed) in_motion = false;  // a kick straight after a step: its own first offset
     LegsCommanded();  // the standing balance takes over from where the kick ends
-    KickTick(arena, r, *kick);
+    GuidedTick(arena, r, *kick);
     return;
   }
-  in_kick = false;
   const robots::RobotModel& model = arena->model(r);
   const arena::Servo& servo = arena->servo(r);
   const double t = arena->time_s();
+  if (followed) {
+    // A step or walk followed: its sample at this tick, until its last.
+    const robots::JointTrajectory& legs = followed->legs;
+    const double k = std::round((t - legs.t_start_s) / legs.tick_s);
+    if (k >= 0 && k < static_cast<double>(legs.samples.size()) &&
+        static_cast<size_t>(k) < followed->com_W.size()) {
+      DropNominal();
+      LegGuide g;
+      g.trajectory = &legs;
+      g.sample = static_cast<size_t>(k);
+      g.plan_sample = g.sample;
+      g.com_W = &followed->com_W;
+      g.hold_from = followed->hold_from;
+      g.hold_to = followed->hold_to;
+      GuidedTick(arena, r, g);
+      return;
+    }
+    if (k >= 0) followed.reset();  // done: standing from here
+  }
+  in_motion = false;
   std::vector<int> dofs;
   for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
     for (int d : model.limb(leg).dofs) dofs.push_back(d);

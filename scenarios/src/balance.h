@@ -24,7 +24,12 @@
 // - During a kick the support polygon is the stance sole alone: the stance
 //   ankle leans against the measured capture point's offset from the kick
 //   plan's CoM (the stance hip turned back by as much), on top of the
-//   plan's goals (KickTick).
+//   plan's goals (GuidedTick).
+// - During a step, a walk or a step_strike's step, both ankles lean alike
+//   against the measured capture point's offset from the plan's (the hips
+//   turned back by as much): the legs move as a parallelogram, so the
+//   pelvis shifts over the soles and a swinging foot keeps its place on the
+//   floor and its attitude.
 //
 // Every correction is a servo goal, so the servo layer holds it to each
 // joint's speed limit.
@@ -56,15 +61,23 @@ struct BalanceMeasure {
 
 BalanceMeasure MeasureBalance(const arena::Arena& arena, int r);
 
-// A kick under way (StrikeTracker::ActiveKick): what the balance on the
-// stance foot corrects. Points into the strike tracker's motion, valid for
-// the tick it is asked at.
-struct KickGuide {
+// A leg motion under way that the balance follows: a kick
+// (StrikeTracker::ActiveKick), or a step, walk or step_strike's step
+// (BalanceController::FollowLegs). Points into the motion, valid for the
+// tick it is asked at.
+struct LegGuide {
   const robots::JointTrajectory* trajectory = nullptr;  // as commanded (the plan, or its retract's tail)
   size_t sample = 0;                                    // of `trajectory` at this tick
   size_t plan_sample = 0;                               // the same sample in the plan
   const std::vector<Eigen::Vector3d>* com_W = nullptr;  // the plan's CoM at each of its ticks
-  planner::Side stance = planner::Side::kLeft;
+  // A kick's stance side: only that leg is corrected (the other must
+  // strike). None: a step or walk, both legs lean alike.
+  std::optional<planner::Side> stance;
+  // Samples [hold_from, hold_to) of the plan through which the lean is
+  // held where it was (zero from the motion's first tick): a step_strike's
+  // step until its punch's approach ends, the punch being aimed from the
+  // body the step plans.
+  size_t hold_from = 0, hold_to = 0;
 };
 
 // The controller of one robot, as a value (the simulation's snapshots copy it).
@@ -89,22 +102,44 @@ struct BalanceController {
   double max_sole_drift_m = 0.0;
 
   // One servo tick of robot r: commands the corrected leg goals, or, while
-  // a leg action runs or the robot is down, nothing.
+  // a leg action it does not follow runs or the robot is down, nothing.
   //
   // During a kick (`kick` given) it balances on the stance sole instead:
   // the stance leg's ankle pitch and roll (the hip turned back by as much)
   // follow the plan's goals plus a lean against the measured capture
   // point's offset from the plan's CoM (docs/scenarios.md, "balance").
-  void Tick(arena::Arena* arena, int r, const std::optional<KickGuide>& kick = std::nullopt);
-  // During a kick: what it saw (report.json's robots.*.balance.kick_*).
-  bool in_kick = false;
-  std::optional<Eigen::Vector2d> kick_error0;  // the offset at the kick's start
+  // During a followed step or walk (FollowLegs) both legs get that lean.
+  void Tick(arena::Arena* arena, int r, const std::optional<LegGuide>& kick = std::nullopt);
+
+  // A step or walk just commanded on the legs (`legs`, every leg dof) with
+  // its plan's CoM at each of its ticks: from the next tick to its last the
+  // balance follows it. Dropped by LegsCommanded.
+  struct FollowedLegs {
+    robots::JointTrajectory legs;
+    std::vector<Eigen::Vector3d> com_W;
+    size_t hold_from = 0, hold_to = 0;  // as LegGuide's
+  };
+  void FollowLegs(FollowedLegs motion);
+  std::optional<FollowedLegs> followed;
+
+  // During a kick, step or walk: the capture point's offset at the motion's
+  // first tick (the model's standing error, which the plan does not know),
+  // and what it saw (report.json's robots.*.balance.kick_* and step_*).
+  bool in_motion = false;
+  std::optional<Eigen::Vector2d> motion_error0;
   long long kick_ticks = 0;
   double kick_max_lean_rad = 0.0;
   double kick_max_capture_error_m = 0.0;
-  void KickTick(arena::Arena* arena, int r, const KickGuide& kick);
-  // A leg action (or a pose with legs) was just commanded: drop the nominal.
+  long long step_ticks = 0;
+  double step_max_lean_rad = 0.0;
+  double step_max_capture_error_m = 0.0;
+  double lean_forward_now_rad = 0.0, lean_left_now_rad = 0.0;  // the last tick's lean
+  void GuidedTick(arena::Arena* arena, int r, const LegGuide& guide);
+  // A leg action (or a pose with legs) was just commanded: drop the nominal
+  // and any motion followed.
   void LegsCommanded();
+  // A leg trajectory runs: the nominal is taken again when it ends.
+  void DropNominal();
 };
 
 }  // namespace naobox::scenarios

@@ -238,6 +238,9 @@ void Simulation::Impl::Dispatch(const Action& action) {
     case Action::Kind::kStepStrike:
     case Action::Kind::kKick:
       strikes.Start(action, arena.get());
+      if (action.kind == Action::Kind::kStepStrike && scenario.robots[r].balance) {
+        if (auto step = strikes.StepOfLatest(r)) balance[r].FollowLegs(std::move(*step));
+      }
       break;
     case Action::Kind::kStep:
       StartStep(r, action.at_s, action.step.step, -1);
@@ -311,6 +314,7 @@ bool Simulation::Impl::StartStep(int r, double at_s, planner::StepDef def, int m
   record.t_end_s = legs.end_s();
   record.planned_W = plan.X_WStepped.translation();
   steps.push_back(std::move(record));
+  if (scenario.robots[r].balance) balance[r].FollowLegs({legs, plan.com_W});
   arena->CommandTrajectory(r, std::move(legs));
   return true;
 }
@@ -375,6 +379,11 @@ void Simulation::Impl::StartGait(MoveRecord* move) {
   }
   move->next = move->footsteps.size();
   move->next_at_s = legs.end_s();
+  if (scenario.robots[r].balance) {
+    std::vector<Eigen::Vector3d> com_W;
+    for (const Eigen::Vector2d& c : plan.com_W) com_W.emplace_back(c.x(), c.y(), 0.0);
+    balance[r].FollowLegs({legs, std::move(com_W)});
+  }
   arena->CommandTrajectory(r, std::move(legs));
 }
 
@@ -766,7 +775,10 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
                        {"max_sole_drift_m", b.max_sole_drift_m},
                        {"kick_ticks", b.kick_ticks},
                        {"kick_max_lean_deg", b.kick_max_lean_rad / kDegToRad},
-                       {"kick_max_capture_error_m", b.kick_max_capture_error_m}};
+                       {"kick_max_capture_error_m", b.kick_max_capture_error_m},
+                       {"step_ticks", b.step_ticks},
+                       {"step_max_lean_deg", b.step_max_lean_rad / kDegToRad},
+                       {"step_max_capture_error_m", b.step_max_capture_error_m}};
     }
     robots_json[kRobotNames[r]] = rj;
   }

@@ -7,6 +7,7 @@
 #include "naobox/planner/momentum_bound.h"
 #include "naobox/planner/punch.h"
 #include "naobox/planner/whole_body.h"
+#include "naobox/robots/kinematics.h"
 #include "naobox/robots/summary.h"
 
 namespace naobox::scenarios {
@@ -147,6 +148,33 @@ StepStrikePlan PlanStepStrikeAction(const Action& action, const arena::Arena& ar
   return plan;
 }
 
+namespace {
+
+// The CoM at each tick of a step_strike's step with its punching arm's
+// motion (from the step's tick k_punch) in it: the step plan's own holds the
+// arms still, and the arm thrown forward moves the whole body's CoM by a
+// centimetre or two, which the balance would otherwise lean against.
+std::vector<Eigen::Vector3d> WholeBodyCom(const robots::RobotModel& model, const planner::StepPlan& step,
+                                          const robots::JointTrajectory& arm, size_t k_punch) {
+  std::vector<Eigen::Vector3d> com_W;
+  robots::Kinematics kin;
+  Eigen::VectorXd q(model.num_dofs());
+  for (size_t k = 0; k < step.trajectory.samples.size(); ++k) {
+    for (size_t c = 0; c < step.trajectory.dofs.size(); ++c) {
+      q[step.trajectory.dofs[c]] = step.trajectory.samples[k][static_cast<Eigen::Index>(c)];
+    }
+    if (k >= k_punch && !arm.samples.empty()) {
+      const Eigen::VectorXd& a = arm.samples[std::min(k - k_punch, arm.samples.size() - 1)];
+      for (size_t c = 0; c < arm.dofs.size(); ++c) q[arm.dofs[c]] = a[static_cast<Eigen::Index>(c)];
+    }
+    robots::ForwardKinematics(model, step.X_WB[k], q, &kin);
+    com_W.push_back(robots::CenterOfMass(model, kin));
+  }
+  return com_W;
+}
+
+}  // namespace
+
 // The step (legs) and the punch (arm) as one trajectory, timed so that the
 // fist arrives in the middle of the weight transfer, when the body moves
 // forward fastest.
@@ -173,6 +201,9 @@ void StrikeTracker::StartStepStrike(const Action& action, arena::Arena* arena, S
   arm.t_start_s = t0 + static_cast<double>(k_punch) * tick;
   robots::JointTrajectory both = robots::Combine(legs, arm);
   motions_.back() = {arm, punch.retract_start, false};
+  motions_.back().com_W = WholeBodyCom(model, step_plan, arm, k_punch);
+  motions_.back().step_legs = std::move(legs);
+  motions_.back().approach_end = k_punch + punch.retract_start;
   record->planned = true;
   record->t_start_s = t0;
   record->trajectory_ticks = static_cast<int>(both.samples.size());
@@ -346,7 +377,7 @@ void StrikeTracker::Retract(size_t strike, arena::Arena* arena) {
   arena->CommandTrajectory(records_[strike].robot, robots::Tail(tr, nearest, t0));
 }
 
-std::optional<KickGuide> StrikeTracker::ActiveKick(int robot, const arena::Arena& arena, double t_s) const {
+std::optional<LegGuide> StrikeTracker::ActiveKick(int robot, const arena::Arena& arena, double t_s) const {
   for (size_t i = records_.size(); i-- > 0;) {
     if (records_[i].robot != robot) continue;
     const Motion& motion = motions_[i];
@@ -359,7 +390,7 @@ std::optional<KickGuide> StrikeTracker::ActiveKick(int robot, const arena::Arena
     for (int d : model.limb(planner::LegOf(planner::Other(motion.stance))).dofs) {
       if (!arena.servo(robot).DofOnTrajectory(d, t_s)) return std::nullopt;
     }
-    KickGuide g;
+    LegGuide g;
     g.trajectory = &tr;
     g.sample = static_cast<size_t>(k);
     g.plan_sample = motion.commanded_from + g.sample;
@@ -367,6 +398,20 @@ std::optional<KickGuide> StrikeTracker::ActiveKick(int robot, const arena::Arena
     g.stance = motion.stance;
     if (g.plan_sample >= motion.com_W.size()) return std::nullopt;
     return g;
+  }
+  return std::nullopt;
+}
+
+std::optional<BalanceController::FollowedLegs> StrikeTracker::StepOfLatest(int robot) const {
+  for (size_t i = records_.size(); i-- > 0;) {
+    if (records_[i].robot != robot) continue;
+    const Motion& motion = motions_[i];
+    if (motion.step_legs.samples.empty()) return std::nullopt;
+    // The punch is aimed from the step's planned body: no lean until the
+    // arm's approach has ended (a lean of 2.6 degrees, or one held from the
+    // punch's start, put the fist on the opponent's guard instead of its
+    // head: docs/scenarios.md, "balance").
+    return BalanceController::FollowedLegs{motion.step_legs, motion.com_W, 0, motion.approach_end};
   }
   return std::nullopt;
 }

@@ -54,7 +54,11 @@ class StrikeTracker {
   const std::vector<StrikeRecord>& records() const { return records_; }
   // The kick of `robot` under way at the servo tick t_s (its latest motion,
   // its kicking leg still on the commanded trajectory), or none.
-  std::optional<KickGuide> ActiveKick(int robot, const arena::Arena& arena, double t_s) const;
+  std::optional<LegGuide> ActiveKick(int robot, const arena::Arena& arena, double t_s) const;
+  // The step of the step_strike `robot` was last commanded (by Start): its
+  // legs' trajectory and the step plan's CoM at each tick; none if its
+  // latest strike is not a step_strike or was not commanded.
+  std::optional<BalanceController::FollowedLegs> StepOfLatest(int robot) const;
 
  private:
   void StartStepStrike(const Action& action, arena::Arena* arena, StrikeRecord* record);
@@ -74,7 +78,9 @@ class StrikeTracker {
     // trajectory last commanded (the plan, or from sample `commanded_from`
     // of it on, its retract's tail).
     bool kick = false;
-    std::vector<Eigen::Vector3d> com_W;
+    std::vector<Eigen::Vector3d> com_W;  // a step_strike's too, its step plan's
+    robots::JointTrajectory step_legs;   // a step_strike's step, as commanded
+    size_t approach_end = 0;             // ... and its tick where the punch's approach ends
     planner::Side stance = planner::Side::kLeft;
     robots::JointTrajectory commanded;
     size_t commanded_from = 0;

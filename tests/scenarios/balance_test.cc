@@ -1,8 +1,9 @@
 // The standing balance (robots.*.balance, scenarios/src/balance.h) in
 // physics: a lateral shove of 3 N s on the torso topples a Nao in guard
 // without it and is recovered with it; 30 s of standing with it keeps the
-// soles within 2 mm and the centre of mass well inside the soles; the same
-// run twice gives the same report; a bad value is located.
+// soles within 2 mm and the centre of mass well inside the soles; a shove
+// mid-walk that topples it open loop is recovered with it; the same run
+// twice gives the same report; a bad value is located.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -77,6 +78,46 @@ TEST(Balance, ThirtySecondsOfStandingKeepTheSolesWithinTwoMillimetres) {
   // their back edge); the ankles bring it over the centre (8 cm inside).
   EXPECT_GT(balance["min_com_margin_m"].get<double>(), 0.06);
   EXPECT_GT(balance["final_com_margin_m"].get<double>(), 0.075);
+}
+
+// A walk (red's move of 0.31 m in guard, the ZMP gait) shoved 1.5 N s to
+// its right at 1.45 s, in its third step. Measured (docs/scenarios.md,
+// "balance"): open loop red falls (87 degrees); with the balance leaning
+// both legs against the capture point's offset from the plan's, it stands
+// (7.4 degrees) and the walk ends 1.2 cm from its place.
+std::string PushedWalk(bool balance) {
+  Simulation sim(ParseScenario(
+      std::string("name: pushed_walk\nduration_s: 6.0\n"
+                  "robots: {distance_m: 0.6, red: {pose: guard, balance: ") +
+          (balance ? "true" : "false") +
+          "}, blue: {pose: guard}}\n"
+          "actions:\n"
+          "  - {at_s: 0.2, robot: red, move: {forward_m: 0.31}}\n"
+          "  - {at_s: 1.45, robot: red, push: {impulse_n_s: [0, -1.5, 0]}}\n"
+          "output: {frames: false}\n",
+          "pushed_walk.yaml"));
+  EXPECT_TRUE(sim.RunToEnd().ok);
+  return sim.ReportJson();
+}
+
+TEST(Balance, APushMidWalkThatTopplesItOpenLoopIsRecoveredWithIt) {
+  const nlohmann::json off = nlohmann::json::parse(PushedWalk(false));
+  EXPECT_TRUE(off["robots"]["red"]["fell"].get<bool>()) << off["robots"]["red"].dump();
+  const nlohmann::json on = nlohmann::json::parse(PushedWalk(true));
+  const nlohmann::json& red = on["robots"]["red"];
+  SCOPED_TRACE(red.dump());
+  EXPECT_FALSE(red["fell"].get<bool>());
+  EXPECT_LT(red["max_tilt_deg"].get<double>(), 20.0);
+  ASSERT_EQ(on["moves"].size(), 1u);
+  const nlohmann::json& move = on["moves"][0];
+  EXPECT_EQ(move["status"], "ok") << move.dump();
+  EXPECT_LT(move["place_error_m"].get<double>(), 0.03) << move.dump();
+  // It balanced through the walk (246 ticks), within its lean limit.
+  const nlohmann::json& balance = red["balance"];
+  EXPECT_GT(balance["step_ticks"].get<int>(), 200);
+  EXPECT_GT(balance["step_max_lean_deg"].get<double>(), 1.0);
+  EXPECT_LE(balance["step_max_lean_deg"].get<double>(), 10.0 + 1e-9);
+  EXPECT_LE(red["servo"]["max_speed_ratio"].get<double>(), 1.02);
 }
 
 TEST(Balance, TheSameRunGivesTheSameReport) {
