@@ -26,12 +26,19 @@ inline void CheckMessage(std::string_view message, std::string_view starts_with)
   }
 }
 
-// A file in the temporary folder, private to this process, rewritten for each input.
+// A file in the temporary folder, private to this process, rewritten for
+// each input; the folder goes when the process exits.
 inline const std::filesystem::path& ScratchFile(const char* name) {
   static const std::filesystem::path dir = [] {
     const auto d =
         std::filesystem::temp_directory_path() / ("naobox_fuzz_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                      ("naobox_fuzz_" + std::to_string(::getpid())),
+                                  ec);
+    });
     return d;
   }();
   static std::filesystem::path file;
