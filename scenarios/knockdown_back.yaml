@@ -1,6 +1,6 @@
-# A knockdown backwards: blue, in guard, takes a 3 N s shove backwards on its torso and goes down on its back, head first; it tries to get up by itself (robots.blue.get_up), but the get-up from the back does not yet sit the Nao up in this physics (docs/scenarios.md, "get_up"): the report records the failed attempts and the referee counts ten and calls a KO (docs/referee.md).
+# A knockdown backwards: blue, in guard, takes a 3 N s shove backwards on its torso and goes down on its back, head first; it gets up by itself (robots.blue.get_up): from the back it rolls over onto its front and then gets up from the front (docs/scenarios.md, "get_up"), on its feet 17.3 s after it starts, which is after the count: the referee counts ten and calls a KO at 11.04 s (docs/referee.md), and the report shows blue standing again from 18.8 s.
 name: knockdown_back
-duration_s: 11.5
+duration_s: 22.5
 robots:
   distance_m: 0.6
   red: {pose: guard}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -53,28 +54,70 @@ void Set(const robots::RobotModel& model, std::string_view joint, double deg, Ei
 // The guard pose (robots/poses.cc), every joint: where both get-ups end.
 const Key kGuard{1.0, 0.3, true, {}};
 
-// From the back. After the Cyberbotics wrestling controllers' GetUpBack
-// motion for the Nao (github.com/cyberbotics/wrestling, Apache-2.0,
-// controllers/motions/GetUpBack.motion): knees up and arms out, a bridge,
-// the hands put behind the back, sitting up on them, then one leg folded
-// under and the other out to the side, the torso turned over the folded
-// knee, and up.
+// From the back: rolled over onto the front, then the get-up from the front
+// (TickGetUp). Cyberbotics' wrestling GetUpBack motion for the Nao
+// (github.com/cyberbotics/wrestling, controllers/motions) sits up on the
+// hands; here the shoulders (1.33 N m) cannot push the torso up and the hip
+// flexors lift the lighter legs instead. So it rolls: both feet planted and
+// a bridge (the hips lift the pelvis), the right arm pressing the floor
+// behind; then the left leg kicked up straight and the right pushing off,
+// the right arm swung overhead and the hip yaw-pitch turned in, onto the
+// left side; held there, the legs and arms reach forward and it tips over
+// onto its front, where it lies in guard as after a fall forwards. The
+// keyframes were found by a search in this physics (the cross-entropy
+// method on the torso's final facing, from scenarios/knockdown_back.yaml's
+// landing), one stage at a time: onto the side, past it, face down.
 const std::vector<Key> kBackKeys = {
-    {0.5, 0.0, false, {{"HipPitch", -57}, {"KneePitch", 121}, {"AnklePitch", -67.6}, {"ShoulderPitch", 90},
-                {"ShoulderRoll", 75.6}, {"ElbowRoll", -2}, {"ElbowYaw", 0}, {"WristYaw", 0}, {"HipYawPitch", 0},
-                {"HipRoll", 0}, {"AnkleRoll", 0}, {"HeadPitch", 0}, {"HeadYaw", 0}}},
-    {0.52, 0.0, false, {{"HipPitch", 27.5}, {"KneePitch", 84.2}, {"AnklePitch", 6.1}}},
-    {0.52, 0.0, false, {{"ShoulderPitch", 119.2}, {"ShoulderRoll", 7.4}, {"ElbowRoll", -85.9}, {"ElbowYaw", 11.5}}},
-    {0.48, 0.48, false, {{"HipPitch", -75.7}, {"KneePitch", 28.8}, {"AnklePitch", 51.6}}},
-    {0.04, 0.68, false, {{"LHipYawPitch", -57.3}, {"RHipPitch", -88}, {"RKneePitch", 103.1}, {"RAnklePitch", 40.1},
-                  {"LHipPitch", -74.5}, {"LKneePitch", 0}, {"LAnklePitch", 0}, {"RShoulderRoll", -70.5},
-                  {"RShoulderPitch", 0}, {"RElbowRoll", 37.2}, {"RElbowYaw", -11.5}, {"LShoulderRoll", 6.3},
-                  {"LShoulderPitch", 100.3}, {"LElbowRoll", -30.1}, {"LElbowYaw", 11.5}}},
-    {0.04, 1.24, false, {{"RHipPitch", 5.7}, {"RKneePitch", 114.6}, {"RAnklePitch", -67.6}, {"LHipRoll", 44.1},
-                  {"LHipPitch", -73.9}, {"LAnklePitch", 51.6}, {"RShoulderRoll", 0}, {"RElbowRoll", 87.1},
-                  {"LShoulderRoll", 28.6}, {"LShoulderPitch", 119.2}, {"LElbowRoll", -19.5}}},
-    {0.04, 0.0, false, {{"RHipPitch", -17.2}, {"LElbowRoll", -2}}},
-    {0.24, 0.0, false, {{"LKneePitch", 28.6}, {"LShoulderRoll", 57.3}}},
+    {0.61, 0.25, false, {{"LHipPitch", -51.5}, {"RHipPitch", -54.2}, {"LKneePitch", 121},
+                        {"RKneePitch", 115.3}, {"LAnklePitch", 27.8}, {"RAnklePitch", 39.1},
+                        {"HipYawPitch", 0.3}, {"LShoulderPitch", -90}, {"RShoulderPitch", 112.7},
+                        {"LShoulderRoll", -1.4}, {"RShoulderRoll", -76}, {"LElbowRoll", -9.2},
+                        {"RElbowRoll", 2}, {"LElbowYaw", 7}, {"RElbowYaw", 6.4}, {"HeadYaw", -6.6},
+                        {"HipRoll", 0}, {"AnkleRoll", 0}, {"WristYaw", 0}, {"HeadPitch", 0}}},
+    {0.61, 0.39, false, {{"LHipPitch", -19.7}, {"RHipPitch", -23.7}, {"LKneePitch", 113.6},
+                        {"RKneePitch", 111.5}, {"LAnklePitch", 48.6}, {"RAnklePitch", 47.6},
+                        {"LHipRoll", 14}, {"RHipRoll", -4.2}, {"HipYawPitch", -1.4},
+                        {"LShoulderPitch", -95.5}, {"RShoulderPitch", 119}, {"LShoulderRoll", -18},
+                        {"RShoulderRoll", -76}, {"LElbowRoll", -3.7}, {"RElbowRoll", 7.7},
+                        {"LElbowYaw", 21.5}, {"RElbowYaw", 9.5}, {"HeadYaw", 11.6}}},
+    {0.35, 0.41, false, {{"LHipPitch", -88}, {"RHipPitch", 27}, {"LKneePitch", 3.8}, {"RKneePitch", 90.2},
+                        {"LAnklePitch", -54.3}, {"RAnklePitch", 7.1}, {"LHipRoll", -6.4},
+                        {"RHipRoll", -12.6}, {"HipYawPitch", -24.8}, {"LShoulderPitch", 17.3},
+                        {"RShoulderPitch", -71.9}, {"LShoulderRoll", -5.3}, {"RShoulderRoll", -23.8},
+                        {"LElbowRoll", -53.1}, {"RElbowRoll", 51.1}, {"LElbowYaw", 63}, {"RElbowYaw", -62.1},
+                        {"HeadYaw", -15.1}}},
+    {0.14, 0.4, false, {{"LHipPitch", -88}, {"RHipPitch", 17.9}, {"LKneePitch", -3.2}, {"RKneePitch", 121},
+                        {"LAnklePitch", -24.9}, {"RAnklePitch", 46.3}, {"LHipRoll", -12.8}, {"RHipRoll", 0},
+                        {"HipYawPitch", -39.4}, {"LShoulderPitch", 11.9}, {"RShoulderPitch", -65.3},
+                        {"LShoulderRoll", -14.9}, {"RShoulderRoll", -20.5}, {"LElbowRoll", -36.6},
+                        {"RElbowRoll", 63.3}, {"LElbowYaw", 66.4}, {"RElbowYaw", -64}, {"HeadYaw", 3.3}}},
+    {1.08, 0.46, false, {{"LHipPitch", -75}, {"RHipPitch", 27}, {"LKneePitch", -4.9}, {"RKneePitch", 90.4},
+                        {"LAnklePitch", -64.7}, {"RAnklePitch", 39.6}, {"LHipRoll", -4.1},
+                        {"RHipRoll", 14.3}, {"HipYawPitch", 6.1}, {"LShoulderPitch", -35.7},
+                        {"RShoulderPitch", -65}, {"LShoulderRoll", -18}, {"RShoulderRoll", -59.5},
+                        {"LElbowRoll", -47.7}, {"RElbowRoll", 88}, {"LElbowYaw", 56.3},
+                        {"RElbowYaw", -103.4}, {"HeadYaw", -39.8}}},
+    {0.57, 0.35, false, {{"LHipPitch", -61.8}, {"RHipPitch", -3.6}, {"LKneePitch", -5}, {"RKneePitch", 43.3},
+                        {"LAnklePitch", -31.1}, {"RAnklePitch", 40.5}, {"LHipRoll", -21}, {"RHipRoll", 3.2},
+                        {"HipYawPitch", -0.2}, {"LShoulderPitch", -52.2}, {"RShoulderPitch", -45.6},
+                        {"LShoulderRoll", -7.6}, {"RShoulderRoll", -42.1}, {"LElbowRoll", -69.5},
+                        {"RElbowRoll", 88}, {"LElbowYaw", 47.4}, {"RElbowYaw", -84.4}, {"HeadYaw", -41.4}}},
+    {0.43, 0.49, false, {{"LHipPitch", -21.2}, {"RHipPitch", -46.5}, {"LKneePitch", 45.8},
+                        {"RKneePitch", 38.4}, {"LAnklePitch", -57.8}, {"RAnklePitch", 52},
+                        {"LHipRoll", -13.8}, {"RHipRoll", -23.1}, {"HipYawPitch", 10.2},
+                        {"LShoulderPitch", -60.3}, {"RShoulderPitch", -46.7}, {"LShoulderRoll", -18},
+                        {"RShoulderRoll", -40.4}, {"LElbowRoll", -56.5}, {"RElbowRoll", 83.5},
+                        {"LElbowYaw", 37.8}, {"RElbowYaw", -103.6}, {"HeadYaw", 10.1}}},
+    {0.36, 0.19, false, {{"LHipPitch", -63.7}, {"RHipPitch", -28.3}, {"LKneePitch", -5},
+                        {"RKneePitch", 50.2}, {"LAnklePitch", -32.4}, {"RAnklePitch", 8.5},
+                        {"LHipRoll", -21}, {"RHipRoll", -9.5}, {"HipYawPitch", 17.2},
+                        {"LShoulderPitch", -60.7}, {"RShoulderPitch", -70.2}, {"LShoulderRoll", -18},
+                        {"RShoulderRoll", -36.2}, {"LElbowRoll", -74.7}, {"RElbowRoll", 49.7},
+                        {"LElbowYaw", 37}, {"RElbowYaw", -103.2}, {"HeadYaw", -35.4}}},
+    {0.8, 0.3, false, {{"HipPitch", -20}, {"KneePitch", 40}, {"AnklePitch", -20}, {"HipRoll", 0},
+                        {"HipYawPitch", 0}, {"AnkleRoll", 0}, {"ShoulderPitch", -20.6}, {"ShoulderRoll", 0},
+                        {"LElbowYaw", -54.4}, {"RElbowYaw", 54.4}, {"LElbowRoll", -85.9},
+                        {"RElbowRoll", 85.9}, {"WristYaw", 0}, {"HeadYaw", 0}, {"HeadPitch", 0}}},
 };
 
 // From the front. After Webots' StandUpFromFront motion for the Nao
@@ -263,6 +306,23 @@ GetUpRecord StartGetUp(arena::Arena* arena, int r, std::optional<GetUpSide> side
 void TickGetUp(arena::Arena* arena, GetUpRecord* g) {
   if (g->status != "running") return;
   const double t = arena->time_s();
+  if (g->side == GetUpSide::kBack && g->rolled_at_s < 0.0 && t + 1e-9 >= g->motion.end_s() &&
+      LyingOn(arena->state(g->robot).X_WB) == GetUpSide::kFront && DownAndStill(*arena, g->robot)) {
+    // Rolled onto the front and lying still: the get-up from the front, from here.
+    const int r = g->robot;
+    const robots::RobotModel& model = arena->model(r);
+    const double tick = arena->def().servo.tick_s;
+    g->rolled_at_s = t;
+    char note[96];
+    std::snprintf(note, sizeof note, "rolled onto the front: the get-up from the front from %.2f s", t);
+    g->note = note;
+    g->motion = GetUpTrajectory(model, GetUpKeyframes(model, GetUpSide::kFront), arena->state(r).q, tick,
+                                arena->servo(r).limit_rad_s(), &g->on_feet);
+    g->motion.t_start_s = NextTick(t, tick);
+    g->motion_end_s = g->motion.end_s();
+    g->motion_s = g->motion_end_s - g->at_s;
+    g->judged_at_s = g->motion_end_s + kGetUpSettle_s;
+  }
   const robots::JointTrajectory& m = g->motion;
   if (t + 1e-9 < m.t_start_s || m.samples.empty()) return;
   const size_t k = std::min(static_cast<size_t>(std::llround((t - m.t_start_s) / m.tick_s)), m.samples.size() - 1);

@@ -83,7 +83,7 @@ struct GetUpRecord {
   // stood (nothing commanded).
   std::string status = "running";
   std::string note;
-  double motion_s = 0.0;      // the keyframed motion's length
+  double motion_s = 0.0;      // the keyframed motion's length (after a roll: from at_s to the front get-up's end)
   double motion_end_s = 0.0;  // its last sample
   double judged_at_s = 0.0;   // motion end + kGetUpSettle_s
   std::optional<double> up_at_s;  // back on its feet: standing without a break from here to the verdict
@@ -114,6 +114,7 @@ struct GetUpRecord {
   double com_integral_m_s = 0.0;
   double ankle_correction_rad = 0.0;
   long long balance_ticks = 0;  // ticks the balance corrected
+  double rolled_at_s = -1.0;  // from the back: when, rolled over and still, the get-up from the front began (< 0: not yet)
 };
 // The verdict comes kGetUpSettle_s after the motion's last sample; up when
 // standing (Standing) without a break for kGetUpHold_s by then, the
@@ -129,6 +130,10 @@ GetUpRecord StartGetUp(arena::Arena* arena, int r, std::optional<GetUpSide> side
 
 // At each servo tick while it runs: the goals of this tick (keyframes plus
 // balance), every joint, each within its speed limit of the last tick's.
+// From the back the keyframes roll the robot onto its front; once they have
+// ended and it lies still face down, the get-up from the front follows from
+// there, in the same attempt (rolled_at_s, and the note, say when; the
+// motion's end and the verdict move with it).
 void TickGetUp(arena::Arena* arena, GetUpRecord* record);
 
 // After each physics step: measures a running get-up and gives its verdict

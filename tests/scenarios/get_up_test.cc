@@ -3,10 +3,9 @@
 // by itself before the referee's ten, by the bundled knockdown and by an
 // action after another shove, its side measured from the torso; every goal
 // the get-up commands, and every servo setpoint, within the joint's speed
-// limit; the same run twice gives the same report. From the back the
-// attempt is made and recorded, and fails (docs/scenarios.md, "get_up": the
-// Nao's arms cannot sit it up here yet). A get-up asked of a robot standing
-// does nothing; bad values are located.
+// limit; the same run twice gives the same report. Shoved onto its back it
+// rolls over onto its front and gets up from there, after the count. A
+// get-up asked of a robot standing does nothing; bad values are located.
 #include <cmath>
 #include <string>
 
@@ -123,25 +122,32 @@ TEST(GetUp, AnActionAfterAHarderShoveMeasuresTheSideAndStands) {
   ExpectStanding(g, report["robots"]["blue"]);
 }
 
-// Shoved backwards: the get-up from the back is tried (side measured:
-// back), within the servo limits, and recorded as failed; the referee counts
-// it out (scenarios/knockdown_back.yaml).
-TEST(GetUp, FromTheBackTheAttemptIsRecordedAndTheCountGoesOn) {
-  const Json report = RunReport(Bundled("knockdown_back"));
+// Shoved backwards (scenarios/knockdown_back.yaml): down on the back, the
+// get-up from the back rolls the robot onto its front and, once it lies
+// still there, runs the get-up from the front; it stands, within the servo
+// limits, in less than kBackStandBound_s from its start; and the same run
+// twice gives the same report.
+TEST(GetUp, FromTheBackTheRobotRollsOverAndGetsUp) {
+  constexpr double kBackStandBound_s = 18.5;  // measured 17.3
+  std::string first, second;
+  const Json report = RunReport(Bundled("knockdown_back"), &first);
   const Json& blue = report["robots"]["blue"];
+  SCOPED_TRACE(blue.dump());
   EXPECT_EQ(blue["fell_toward"], "back");
   ASSERT_GE(report["get_ups"].size(), 1u);
   const Json& g = report["get_ups"][0];
-  SCOPED_TRACE(g.dump());
+  EXPECT_EQ(g["trigger"], "auto");
   EXPECT_EQ(g["side"], "back");
-  EXPECT_EQ(g["status"], "failed");
-  EXPECT_TRUE(g["up_at_s"].is_null());
-  EXPECT_GT(g["final_tilt_deg"].get<double>(), 60.0);
-  EXPECT_LE(g["max_commanded_step_ratio"].get<double>(), 1.0 + 1e-9);
-  EXPECT_LE(g["max_setpoint_speed_ratio"].get<double>(), 1.0 + 1e-6);
-  // It tries again once it lies still (robots.*.get_up), up to three times.
-  EXPECT_LE(report["get_ups"].size(), 3u);
+  EXPECT_EQ(g["side_from"], "measured");
+  ExpectStanding(g, blue);
+  EXPECT_LT(g["time_to_stand_s"].get<double>(), kBackStandBound_s);
+  // It rolled over, then got up from the front.
+  EXPECT_NE(g["note"].get<std::string>().find("rolled onto the front"), std::string::npos);
+  // Still standing at the end of the run; too late for the count.
+  EXPECT_GE(blue["final_torso_height_m"].get<double>(), 0.8 * blue["start_torso_height_m"].get<double>());
   EXPECT_EQ(report["match"]["result"]["method"], "KO");
+  RunReport(Bundled("knockdown_back"), &second);
+  EXPECT_EQ(first, second);
 }
 
 // Asked of a robot standing, a get-up commands nothing and says so.

@@ -56,7 +56,7 @@ TEST(PushAction, AHarderShoveTopplesItAndTheFallIsReported) {
 }
 
 // scenarios/knockdown_back.yaml: blue shoved over backwards, counted out
-// (its get-up from the back fails: get_up_test.cc).
+// (its get-up from the back stands only after the count: get_up_test.cc).
 TEST(PushAction, TheBundledKnockdownEndsInAKnockOut) {
   Scenario scenario = LoadScenario(std::string(NAOBOX_SOURCE_DIR) + "/scenarios/knockdown_back.yaml");
   scenario.output.frames = false;
