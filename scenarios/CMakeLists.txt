@@ -5,6 +5,7 @@ naobox_module(scenarios
           src/scene_builder.cc src/timeseries.cc src/run_commands.cc src/table_command.cc src/output_folder.cc
           src/command_line.cc src/data_dir.cc src/replay.cc src/bound_command.cc src/child_process.cc src/plots.cc
           src/batch_run.cc src/boxer.cc src/moves.cc src/fight_command.cc src/balance.cc src/get_up.cc
+          src/recovery_step.cc
   PUBLIC_DEPS naobox::input naobox::robots naobox::planner naobox::arena naobox::referee
   PRIVATE_DEPS naobox::render yaml-cpp nlohmann_json::nlohmann_json
                CLI11::CLI11)

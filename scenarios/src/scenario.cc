@@ -843,7 +843,9 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       const YAML::Node rn = n[kRobotNames[i]];
       if (!rn) continue;
       robot_nodes[i] = rn;
-      r.RequireMap(rn, field, {"urdf", "pose", "joints_deg", "joints_offset_deg", "balance", "get_up"});
+      r.RequireMap(rn, field,
+                   {"urdf", "pose", "joints_deg", "joints_offset_deg", "balance", "get_up",
+                    "recovery_step"});
       RobotSpec& spec = s.robots[i];
       if (rn["urdf"]) {
         spec.urdf_field = r.String(rn["urdf"], field + ".urdf");
@@ -852,6 +854,16 @@ Scenario ReadScenario(const std::string& yaml, const std::filesystem::path& file
       if (rn["pose"]) spec.pose = r.Choice(rn["pose"], field + ".pose", "pose", robots::PoseNames());
       if (rn["balance"]) spec.balance = r.Bool(rn["balance"], field + ".balance");
       if (rn["get_up"]) spec.get_up = r.Bool(rn["get_up"], field + ".get_up");
+      if (rn["recovery_step"]) {
+        spec.recovery_step = r.Bool(rn["recovery_step"], field + ".recovery_step");
+        // The balance takes the legs back after a step: the step turns it
+        // on, and cannot go with it turned off.
+        if (spec.recovery_step && rn["balance"] && !spec.balance) {
+          r.Fail(rn["recovery_step"], field + ".recovery_step",
+                 "needs " + field + ".balance: true (or no balance field: the step turns it on)");
+        }
+        spec.balance = spec.balance || spec.recovery_step;
+      }
     }
   }
   for (int i = 0; i < 2; ++i) {

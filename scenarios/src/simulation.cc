@@ -18,6 +18,7 @@
 #include "boxer.h"
 #include "get_up.h"
 #include "moves.h"
+#include "recovery_step.h"
 #include "strikes.h"
 
 namespace naobox::scenarios {
@@ -179,6 +180,7 @@ struct Simulation::Impl {
   std::optional<referee::Referee> referee;  // with the scenario's referee: or fight: section
   std::optional<Boxer> boxers[2];           // fight mode's autonomous boxers
   BalanceController balance[2];             // run for robots with robots.*.balance
+  RecoveryStepController recovery[2];       // run for robots with robots.*.recovery_step
   // Get-ups (get_up actions, and robots.*.get_up's own), in start order;
   // with robots.*.get_up, how many it started and since when it lay still.
   std::vector<GetUpRecord> get_ups;
@@ -560,6 +562,7 @@ struct SimulationState::Impl {
   std::vector<GetUpRecord> get_ups;
   int auto_get_ups[2] = {0, 0};
   std::optional<double> still_since_s[2];
+  RecoveryStepController recovery[2];
 };
 
 std::uint64_t SimulationState::Hash() const {
@@ -592,7 +595,8 @@ SimulationState Simulation::Snapshot() {
                             {impl_->balance[0], impl_->balance[1]},
                             impl_->get_ups,
                             {impl_->auto_get_ups[0], impl_->auto_get_ups[1]},
-                            {impl_->still_since_s[0], impl_->still_since_s[1]}});
+                            {impl_->still_since_s[0], impl_->still_since_s[1]},
+                            {impl_->recovery[0], impl_->recovery[1]}});
   return state;
 }
 
@@ -608,6 +612,7 @@ void Simulation::Restore(const SimulationState& state) {
   impl_->referee = state.impl_->referee;
   for (int r = 0; r < 2; ++r) impl_->boxers[r] = state.impl_->boxers[r];
   for (int r = 0; r < 2; ++r) impl_->balance[r] = state.impl_->balance[r];
+  for (int r = 0; r < 2; ++r) impl_->recovery[r] = state.impl_->recovery[r];
   impl_->get_ups = state.impl_->get_ups;
   for (int r = 0; r < 2; ++r) impl_->auto_get_ups[r] = state.impl_->auto_get_ups[r];
   for (int r = 0; r < 2; ++r) impl_->still_since_s[r] = state.impl_->still_since_s[r];
@@ -637,6 +642,8 @@ arena::StepStatus Simulation::Step() {
     for (int r = 0; r < 2; ++r) {
       // A get-up holds the legs: the balance takes them over when it ends.
       if (getting_up[r]) m.balance[r].LegsCommanded();
+      // Before the balance: while a step's goals run it keeps out of the legs.
+      if (m.scenario.robots[r].recovery_step && !getting_up[r]) m.recovery[r].Tick(m.arena.get(), r);
       if (m.scenario.robots[r].balance && !getting_up[r]) {
         m.balance[r].Tick(m.arena.get(), r, m.strikes.ActiveKick(r, *m.arena, m.arena->time_s()));
       }
@@ -779,6 +786,25 @@ std::string Simulation::ReportJson(const std::string& error, int frames,
                        {"step_ticks", b.step_ticks},
                        {"step_max_lean_deg", b.step_max_lean_rad / kDegToRad},
                        {"step_max_capture_error_m", b.step_max_capture_error_m}};
+    }
+    // Only with the recovery step on.
+    if (m.scenario.robots[r].recovery_step) {
+      const RecoveryStepController& rs = m.recovery[r];
+      Json list = Json::array();
+      for (const RecoveryStepRecord& k : rs.steps) {
+        auto vec2 = [](const Eigen::Vector2d& v) { return Json::array({v.x(), v.y()}); };
+        list.push_back({{"at_s", k.at_s},
+                        {"foot", k.foot == planner::Side::kLeft ? "left" : "right"},
+                        {"capture_point_m", vec2(k.capture_point_m)},
+                        {"capture_margin_m", k.capture_margin_m},
+                        {"status", k.status},
+                        {"landed_at_s", k.landed_at_s ? Json(*k.landed_at_s) : Json(nullptr)},
+                        {"landed_m", k.landed_W ? Vec(*k.landed_W) : Json(nullptr)},
+                        {"capture_from_sole_m",
+                         k.capture_from_sole_m ? vec2(*k.capture_from_sole_m) : Json(nullptr)}});
+      }
+      rj["recovery_steps"] = list;
+      rj["recovery_step_max_step_ratio"] = rs.max_step_ratio;
     }
     robots_json[kRobotNames[r]] = rj;
   }

@@ -36,6 +36,9 @@ struct RobotSpec {
   // The closed-loop standing balance (scenarios/src/balance.h) corrects the
   // legs' setpoints at every servo tick while no leg action runs.
   bool balance = false;
+  // A push past the balance's reach is caught by a step (scenarios/src/
+  // recovery_step.h). Turns the balance on, which takes the legs back after it.
+  bool recovery_step = false;
   // After a fall, lying still, the robot gets up by itself (a get_up of the
   // side it lies on), at most kMaxAutoGetUps times in a run.
   bool get_up = false;
