@@ -7,6 +7,7 @@
 
 #include "naobox/planner/whole_body.h"
 #include "naobox/robots/kinematics.h"
+#include "strikes.h"
 
 namespace naobox::scenarios {
 namespace {
@@ -83,7 +84,7 @@ BalanceMeasure MeasureBalance(const arena::Arena& arena, int r) {
   BalanceMeasure m;
 
   // Which soles bear on the floor (the ledger's contacts of the foot links).
-  bool on_floor[2] = {false, false};
+  bool* on_floor = m.on_floor;
   const planner::Side sides[2] = {planner::Side::kLeft, planner::Side::kRight};
   int foot_link[2];
   for (int k = 0; k < 2; ++k) {
@@ -121,6 +122,7 @@ BalanceMeasure MeasureBalance(const arena::Arena& arena, int r) {
     }
   }
   const Eigen::Vector2d centre_h = 0.5 * (lo + hi);
+  m.centre_m = centre_h;
   m.back_m = lo.x() - centre_h.x();
   m.front_m = hi.x() - centre_h.x();
   m.right_m = lo.y() - centre_h.y();
@@ -282,10 +284,7 @@ void BalanceController::Tick(arena::Arena* arena, int r, const std::optional<Leg
     if (k >= 0) followed.reset();  // done: standing from here
   }
   in_motion = false;
-  std::vector<int> dofs;
-  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    for (int d : model.limb(leg).dofs) dofs.push_back(d);
-  }
+  const std::vector<int> dofs = LegDofs(model);
   for (int d : dofs) {
     if (servo.DofOnTrajectory(d, t)) {
       LegsCommanded();

@@ -56,7 +56,9 @@ struct BalanceMeasure {
   double capture_margin_m = 0.0;
   // The polygon's extent about its centre: back (< 0), front, right (< 0), left.
   double back_m = 0.0, front_m = 0.0, right_m = 0.0, left_m = 0.0;
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();  // that centre, in the start heading
   Eigen::Vector3d sole_W[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // left, right
+  bool on_floor[2] = {false, false};  // the foot touches the floor (the ledger), left, right
 };
 
 BalanceMeasure MeasureBalance(const arena::Arena& arena, int r);

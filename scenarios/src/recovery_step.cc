@@ -107,25 +107,6 @@ Eigen::Matrix3d YawRotation(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-bool FootOnFloor(const arena::Arena& arena, int r, planner::Side side) {
-  const robots::RobotModel& model = arena.model(r);
-  const int foot = model.link(model.limb(planner::LegOf(side)).tip_link).parent_link;
-  for (const arena::ContactPoint& c : arena.ledger().floor_contacts) {
-    for (const arena::BodyRef* body : {&c.a, &c.b}) {
-      if (body->kind == arena::BodyRef::Kind::kRobot && body->index == r && body->link == foot) return true;
-    }
-  }
-  return false;
-}
-
-std::vector<int> LegDofs(const robots::RobotModel& model) {
-  std::vector<int> dofs;
-  for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    for (int d : model.limb(leg).dofs) dofs.push_back(d);
-  }
-  return dofs;
-}
-
 }  // namespace
 
 void RecoveryStepController::Settle(arena::Arena* arena, int r, const Eigen::VectorXd& q_landed) {
@@ -189,8 +170,7 @@ void RecoveryStepController::Tick(arena::Arena* arena, int r) {
   const BalanceMeasure m = MeasureBalance(*arena, r);
   if (!floor_z_m) floor_z_m = 0.5 * (m.sole_W[0].z() + m.sole_W[1].z());
   // The measure's points are about the soles' centre in the start heading.
-  const Eigen::Vector3d com_W = robots::CenterOfMass(model, s.kin);
-  const Eigen::Vector2d centre_h = (heading.transpose() * com_W).head<2>() - m.com_m;
+  const Eigen::Vector2d& centre_h = m.centre_m;
   auto to_world = [&](const Eigen::Vector2d& p_h) {
     return (heading * Eigen::Vector3d(p_h.x() + centre_h.x(), p_h.y() + centre_h.y(), 0.0)).head<2>().eval();
   };
@@ -245,7 +225,7 @@ void RecoveryStepController::Tick(arena::Arena* arena, int r) {
   const Eigen::Isometry3d& X_WStance = SolePose(*arena, r, stance);
   const Eigen::Isometry3d& X_WSwing = SolePose(*arena, r, foot);
   // Landed: on the floor once the swing is over (or at the latest kMaxStep_s).
-  const bool landed = descending && (FootOnFloor(*arena, r, foot) || tau > kMaxStep_s);
+  const bool landed = descending && (m.on_floor[foot == planner::Side::kLeft ? 0 : 1] || tau > kMaxStep_s);
 
   if (!descending) {
     // Where the capture point will be at the landing: it runs from the

@@ -500,12 +500,16 @@ void StrikeTracker::Update(arena::Arena* arena_ptr) {
 
 double NextTick(double t, double tick) { return std::ceil(t / tick - 1e-9) * tick; }
 
-robots::JointTrajectory LegsOf(const robots::RobotModel& model, const robots::JointTrajectory& plan) {
-  std::vector<int> leg_dofs;
+std::vector<int> LegDofs(const robots::RobotModel& model) {
+  std::vector<int> dofs;
   for (robots::LimbId leg : {robots::LimbId::kLLeg, robots::LimbId::kRLeg}) {
-    for (int d : model.limb(leg).dofs) leg_dofs.push_back(d);
+    for (int d : model.limb(leg).dofs) dofs.push_back(d);
   }
-  return robots::Select(plan, leg_dofs);
+  return dofs;
+}
+
+robots::JointTrajectory LegsOf(const robots::RobotModel& model, const robots::JointTrajectory& plan) {
+  return robots::Select(plan, LegDofs(model));
 }
 
 }  // namespace naobox::scenarios

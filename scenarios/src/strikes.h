@@ -37,6 +37,8 @@ StepStrikePlan PlanStepStrikeAction(const Action& action, const arena::Arena& ar
 // The first servo tick at or after t: trajectories start on the tick grid.
 double NextTick(double t, double tick);
 
+// Both legs' dofs, the left leg's first, each in the URDF's order.
+std::vector<int> LegDofs(const robots::RobotModel& model);
 // The legs' joints of a whole-body plan (both legs, root side first): the
 // arms keep what they were doing.
 robots::JointTrajectory LegsOf(const robots::RobotModel& model, const robots::JointTrajectory& plan);
